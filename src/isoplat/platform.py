@@ -288,7 +288,7 @@ class Response:
         return self.derivative(x, 0)
 
     def slope(self, x):
-        """Complex slope du/dx: rad per unit u0 per metre... i.e. 1/m (floor) or rad/N (force)."""
+        """Complex slope du/dx: rad per metre of floor amplitude u0, 1/m (floor), or rad/N (force)."""
         return self.derivative(x, 1)
 
     def rigid_body_motion(self):
@@ -348,8 +348,8 @@ class Response:
     def misalignment(self, return_positions=False, refine=True):
         r"""Maximum misalignment :math:`\alpha = \max_{x_1,x_2}|u'(x_1) - u'(x_2)|`.
 
-        Rigid rotation adds the same slope everywhere, so it cancels. Units: rad per unit u0
-        per metre... precisely 1/m for floor motion (rad per metre of u0), rad/N for a force.
+        Rigid rotation adds the same slope everywhere, so it cancels. Units: rad per metre of
+        floor amplitude u0, i.e. 1/m, for floor motion; rad/N for a force.
         """
 
         def g(xi, d, rows=None):
