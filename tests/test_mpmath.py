@@ -15,6 +15,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 
+import isoplat as ip
 from isoplat.validation import mpref
 
 # ---------------------------------------------------------------------------------------------
@@ -390,3 +391,15 @@ def test_library_natural_frequencies(name):
     got = got[np.argsort(got.real)]
     for g, r in zip(got, ref, strict=True):
         assert abs(g - r) <= LIB_RTOL * abs(r), (g, r)
+
+
+@pytest.mark.parametrize("at, x", [(2.0, 0.3), (1.0 / 3.0, 1.7), (2.4 * 0.7, 1.1)])
+def test_library_exact_contact_positions_at_resonance(at, x):
+    # Contacts at positions that are not short binary fractions (2.0/2.4, 1/3 ...) must be
+    # used where they are: moving one by 1e-13 L costs ~1e-10 of accuracy at a resonance.
+    plat = ip.Platform(ip.Beam(mass=300.0, length=2.4, f1=200.0, loss_factor=0.01),
+                       ip.PneumaticIsolator(1.0, 16.0, 0.02))
+    f = np.array([plat.natural_frequencies(2)[1].real, 372.0, 199.95])
+    got = plat.compliance(f, [x], at=at)[:, 0]
+    ref = mpref.mp_platform_response(plat, f, [x], excitation="force", at=at, dps=40)[:, 0]
+    assert np.max(np.abs(got / ref - 1.0)) < 1e-12

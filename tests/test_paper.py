@@ -106,8 +106,9 @@ def test_rigid_body_band_is_56_hz_not_150_hz(plat):
     """Paper: rigid-body behaviour 'up to about 150 Hz'.
 
     Does not reproduce on a quantitative criterion: the end compliance departs from the rigid
-    one by 10 % at 56 Hz and by 3 dB at 103 Hz; the end transmissibility by 10 % at 30 Hz
-    (the first mode has a modal mass of only m/4 at the ends).
+    one by 10 % at 56 Hz, by 3 dB at 90 Hz and by 6 dB at 111 Hz; the end transmissibility by
+    10 % at 30 Hz (the first mode has a modal mass of only m/4 at the ends). What lies near
+    150 Hz is the drive-point antiresonance (138 Hz), where the ratio goes through zero.
     """
     rig = plat.rigid()
 
@@ -120,6 +121,22 @@ def test_rigid_body_band_is_56_hz_not_150_hz(plat):
     assert studies.rigid_band_limit(flex_c, rig_c, 200.0) == pytest.approx(56.0, abs=0.5)
     assert studies.rigid_band_limit(flex_c, rig_c, 200.0, math.sqrt(2) - 1) == pytest.approx(
         103.2, abs=0.5)
+    # The level criterion, checked against its definition on a dense grid: below the returned
+    # frequency the two stay within the level; at it the ratio is exactly 10^(-dB/20) (the
+    # drive-point ratio is real and < 1 below f1, so the departure is downwards).
+    anti = studies.resonance_peak(lambda f: 1.0 / np.abs(flex_c(f)), 100.0, 190.0)[0]
+    prev = 0.0
+    for db in (3.0, 6.0):
+        f_db = studies.rigid_band_limit(flex_c, rig_c, 200.0, decibels=db)
+        g = np.geomspace(0.1, f_db, 4000)[:-1]
+        level = 20 * np.log10(np.abs(flex_c(g) / rig_c(g)))
+        assert np.all(np.abs(level) < db)
+        ratio = flex_c(np.array([f_db])) / rig_c(np.array([f_db]))
+        assert abs(ratio[0]) == pytest.approx(10 ** (-db / 20), rel=1e-9)
+        assert prev < f_db < anti < 150.0
+        prev = f_db
+    with pytest.raises(ValueError, match="decibels"):
+        studies.rigid_band_limit(flex_c, rig_c, 200.0, decibels=-3.0)
 
 
 def test_relative_displacement_almost_twice_absolute(plat):

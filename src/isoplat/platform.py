@@ -65,7 +65,12 @@ class Platform(PlatformBase):
         L = self.beam.length
         pts = [0.0, 1.0, *(x / L for x in self.isolator_positions)]
         pts += [d.at / L for d in self.dampers] + [x / L for x in extra]
-        pts = np.unique(np.round(np.clip(pts, 0.0, 1.0), 13))
+        # Keep each contact at its exact position (rounding would move e.g. 2.0/2.4 by 1e-13
+        # and cost digits near resonances); merge only points that coincide to 1e-13.
+        pts = np.sort(np.clip(np.asarray(pts, dtype=float), 0.0, 1.0))
+        keep = np.concatenate(([True], np.diff(pts) > 1e-13))
+        pts = pts[keep]
+        pts[-1] = 1.0
         return pts
 
     def _contacts(self, f, breaks, kind, at, damper_scale=1.0):

@@ -14,6 +14,13 @@ from dataclasses import dataclass
 
 __all__ = ["Check", "checks_table"]
 
+_VERDICTS = {
+    True: "reproduces",
+    False: "does not reproduce",
+    "partly": "reproduces in part",
+    "not comparable": "not comparable",
+}
+
 
 @dataclass(frozen=True)
 class Check:
@@ -29,10 +36,12 @@ class Check:
         The model's value.
     expected : float
         Independent expectation ``computed`` must equal within ``rtol``/``atol``.
-    reproduces : bool
-        Verdict: does the model reproduce the paper's statement?
+    reproduces : bool or {"partly", "not comparable"}
+        Verdict: does the model reproduce the paper's statement? ``"partly"`` when it holds
+        in one reading or range and not in another; ``"not comparable"`` when the paper's
+        value cannot be computed (a measurement).
     reason : str
-        Why (required when it does not reproduce); where the expectation comes from.
+        Why (required for every verdict but ``True``); where the expectation comes from.
     rtol, atol : float
         Tolerances of the assertion.
     fmt : str
@@ -43,11 +52,22 @@ class Check:
     paper: str
     computed: float
     expected: float
-    reproduces: bool
+    reproduces: bool | str
     reason: str = ""
     rtol: float = 0.0
     atol: float = 0.0
     fmt: str = ".4g"
+
+    def __post_init__(self):
+        if self.reproduces not in _VERDICTS:
+            raise ValueError(
+                f"reproduces must be True, False, 'partly' or 'not comparable', "
+                f"got {self.reproduces!r}"
+            )
+
+    @property
+    def verdict(self) -> str:
+        return _VERDICTS[self.reproduces]
 
     def ok(self) -> bool:
         c, e = float(self.computed), float(self.expected)
@@ -60,7 +80,7 @@ def _markdown(checks) -> str:
         "| --- | --- | --- | --- |",
     ]
     for c in checks:
-        verdict = "reproduces" if c.reproduces else "does not reproduce"
+        verdict = c.verdict
         if c.reason:
             verdict += f": {c.reason}"
         rows.append(
@@ -87,8 +107,8 @@ def checks_table(checks):
         ]
         raise AssertionError("checks against the paper failed:\n" + "\n".join(lines))
     for c in checks:
-        if not c.reproduces and not c.reason:
-            raise AssertionError(f"{c.statement}: a 'does not reproduce' verdict needs a reason")
+        if c.reproduces is not True and not c.reason:
+            raise AssertionError(f"{c.statement}: a '{c.verdict}' verdict needs a reason")
     text = _markdown(checks)
     try:
         from IPython.display import Markdown

@@ -105,20 +105,33 @@ def resonance_peak(fun, f_lo, f_hi, n_grid=400, zoom=4, n_zoom=21):
     return best_f, best_v
 
 
-def rigid_band_limit(flexible, rigid, f_max, tolerance=0.1, f_min=0.1, n_grid=800):
-    """Lowest frequency at which a flexible response departs from the rigid one by ``tolerance``.
+def rigid_band_limit(flexible, rigid, f_max, tolerance=0.1, f_min=0.1, n_grid=800, *,
+                     decibels=None):
+    """Lowest frequency at which a flexible response departs from the rigid one.
 
-    ``|flexible(f)/rigid(f) - 1| = tolerance``, searched upwards from ``f_min`` on a log grid and
-    refined by Brent's method. ``flexible`` and ``rigid`` are vectorised complex functions of f.
-    Returns ``nan`` if the responses stay within tolerance up to ``f_max``.
+    By default the criterion is the complex relative deviation, ``|flexible/rigid - 1| =
+    tolerance``. With ``decibels`` it is the level difference instead, ``|20 log10
+    |flexible/rigid|| = decibels`` (``tolerance`` is then ignored): below the first flexural
+    resonance the ratio is real and below 1 at the drive point, so a 3 dB departure is a ratio
+    of 0.708, not the ``|ratio - 1| = sqrt(2) - 1`` (ratio 0.586, 4.6 dB) of the default
+    criterion. Searched upwards from ``f_min`` on a log grid and refined by Brent's method.
+    ``flexible`` and ``rigid`` are vectorised complex functions of f. Returns ``nan`` if the
+    responses stay within the criterion up to ``f_max``.
     """
-    tolerance = _checks.positive("tolerance", tolerance)
+    if decibels is None:
+        tolerance = _checks.positive("tolerance", tolerance)
+
+        def dev(f):
+            f = np.atleast_1d(f)
+            return np.abs(flexible(f) / rigid(f) - 1.0) - tolerance
+    else:
+        decibels = _checks.positive("decibels", decibels)
+
+        def dev(f):
+            f = np.atleast_1d(f)
+            return np.abs(20.0 * np.log10(np.abs(flexible(f) / rigid(f)))) - decibels
+
     grid = np.geomspace(f_min, f_max, n_grid)
-
-    def dev(f):
-        f = np.atleast_1d(f)
-        return np.abs(flexible(f) / rigid(f) - 1.0) - tolerance
-
     d = dev(grid)
     above = np.nonzero(d >= 0)[0]
     if above.size == 0:

@@ -1,0 +1,38 @@
+"""The 'Checks against the paper' tables must be able to fail."""
+
+import pytest
+
+from isoplat.report import Check, checks_table
+
+
+def _row(**kw):
+    base = dict(statement="s", paper="1", computed=1.0, expected=1.0, reproduces=True)
+    base.update(kw)
+    return Check(**base)
+
+
+def test_a_wrong_value_fails_the_table():
+    with pytest.raises(AssertionError, match="computed 1.1"):
+        checks_table([_row(), _row(computed=1.1, rtol=0.05)])
+
+
+def test_tolerances_are_respected():
+    checks_table([_row(computed=1.04, rtol=0.05), _row(computed=1e-9, expected=0.0, atol=1e-8)])
+
+
+def test_nan_never_passes():
+    with pytest.raises(AssertionError):
+        checks_table([_row(computed=float("nan"), atol=1e300)])
+
+
+@pytest.mark.parametrize("verdict", [False, "partly", "not comparable"])
+def test_every_verdict_but_reproduces_needs_a_reason(verdict):
+    with pytest.raises(AssertionError, match="needs a reason"):
+        checks_table([_row(reproduces=verdict)])
+    text = str(getattr(checks_table([_row(reproduces=verdict, reason="why")]), "data", ""))
+    assert _row(reproduces=verdict).verdict + ": why" in text
+
+
+def test_unknown_verdict_is_a_value_error():
+    with pytest.raises(ValueError, match="reproduces must be"):
+        _row(reproduces="maybe")
