@@ -293,7 +293,7 @@ class Response:
         return self.derivative(x, 0)
 
     def slope(self, x):
-        """Complex slope du/dx: rad per metre of floor amplitude u0, 1/m (floor), or rad/N (force)."""
+        """Complex slope du/dx: 1/m (rad per metre of floor amplitude u0), or rad/N (force)."""
         return self.derivative(x, 1)
 
     def rigid_body_motion(self):
