@@ -75,26 +75,30 @@ def test_rigid_band_limits_against_modal_model(plat):
     lim = E.rigid_band_limits(plat)
     rig = plat.rigid()
     f_1 = plat.natural_frequencies(1)[0].real
-
-    def modal_c(f):
-        return B.modal_compliance(plat, f, [0.0])[:, 0]
-
-    def modal_t(f):
-        return B.modal_transmissibility(plat, f, [0.0])[:, 0]
-
-    for name, tol in (("compliance_10", 0.1), ("compliance_3dB", math.sqrt(2) - 1),
-                      ("compliance_6dB", 1.0)):
-        expected = studies.rigid_band_limit(
-            modal_c, lambda f: rig.compliance(f, [0.0])[:, 0], f_1, tol)
-        assert lim[name] == pytest.approx(expected, rel=1e-4)
-    expected = studies.rigid_band_limit(
-        modal_t, lambda f: rig.transmissibility(f, [0.0])[:, 0], f_1, 0.1)
-    assert lim["edge_10"] == pytest.approx(expected, rel=1e-4)
-    anti = studies.resonance_peak(lambda f: 1 / np.abs(modal_t(f)), 0.25 * f_1, 0.75 * f_1)[0]
-    assert lim["edge_antiresonance"] == pytest.approx(anti, rel=1e-4)
-    # first-mode estimate f1/sqrt(5) of the antiresonance (mode 3 pulls it down a little)
+    modal = {
+        "compliance": (lambda f: B.modal_compliance(plat, f, [0.0])[:, 0],
+                       lambda f: rig.compliance(f, [0.0])[:, 0]),
+        "edge": (lambda f: B.modal_transmissibility(plat, f, [0.0])[:, 0],
+                 lambda f: rig.transmissibility(f, [0.0])[:, 0]),
+    }
+    for name, (flex, rigid) in modal.items():
+        assert lim[f"{name}_10"] == pytest.approx(
+            studies.rigid_band_limit(flex, rigid, f_1, 0.1), rel=1e-4)
+        for db in (3, 6):
+            assert lim[f"{name}_{db}dB"] == pytest.approx(
+                studies.rigid_band_limit(flex, rigid, f_1, decibels=db), rel=1e-4)
+        anti = studies.resonance_peak(lambda f, flex=flex: 1 / np.abs(flex(f)),
+                                      0.25 * f_1, 0.95 * f_1)[0]
+        assert lim[f"{name}_antiresonance"] == pytest.approx(anti, rel=1e-4)
+        # the curves part downwards, in this order, before the antiresonance and the peak
+        assert (lim[f"{name}_10"] < lim[f"{name}_3dB"] < lim[f"{name}_6dB"]
+                < lim[f"{name}_antiresonance"] < f_1)
+    # first-mode estimate f1/sqrt(5) of the edge antiresonance (mode 3 pulls it down a little)
     assert lim["edge_antiresonance"] == pytest.approx(f_1 / math.sqrt(5), rel=0.02)
-    assert lim["edge_10"] < lim["compliance_10"] < lim["compliance_3dB"] < lim["compliance_6dB"]
+    assert lim["edge_10"] < lim["compliance_10"]
+    # nothing in the drive-point compliance happens at the paper's "about 150 Hz" but the
+    # antiresonance, below it
+    assert lim["compliance_6dB"] < lim["compliance_antiresonance"] < 150.0
 
 
 # -- relative motion --------------------------------------------------------------------------

@@ -11,8 +11,8 @@ function                               what
 :func:`eq10_consequences`              eq. (10) as printed against the derived eq. (10): static
                                        values, compliance peaks, high-frequency limit
 :func:`rigid_band_limits`              where the flexible beam leaves the rigid platform: end
-                                       compliance (10 %, 3 dB, 6 dB), edge transmissibility
-                                       (10 %) and its antiresonance
+                                       compliance and edge transmissibility (10 %, 3 dB,
+                                       6 dB) and their antiresonances
 :func:`resonance_ratios`               peak relative displacement over peak absolute response
                                        at the first two flexural modes
 :func:`quasi_static_ratios`            relative displacement over the absolute edge motion
@@ -22,8 +22,6 @@ function                               what
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
@@ -152,35 +150,36 @@ def _first_two(plat):
 def rigid_band_limits(plat):
     r"""Where the flexible platform leaves the rigid one (same isolators), Hz.
 
-    Returns a dict: ``"compliance_10"``, ``"compliance_3dB"``, ``"compliance_6dB"`` -- the end
-    compliance :math:`u(0)/F` departs from the rigid platform's by 10 %, by a factor
-    :math:`\sqrt2` (3 dB) and by a factor 2 (6 dB) (:func:`isoplat.studies.rigid_band_limit`,
-    searched up to the first flexural frequency); ``"edge_10"`` -- the same 10 % for the edge
-    transmissibility :math:`u(0)/u_0`; ``"edge_antiresonance"`` -- the minimum of
-    :math:`|u(0)/u_0|` between 0.25 and 0.75 of the first flexural frequency.
+    One set of criteria for both responses (:func:`isoplat.studies.rigid_band_limit`, searched
+    up to the first flexural frequency): a 10 % complex deviation, and a 3 dB and a 6 dB level
+    difference, :math:`|20\log_{10}|	ext{flexible}/	ext{rigid}||`. Below the first mode both
+    ratios are real and fall below 1, so the curves part downwards, towards an antiresonance
+    that comes *before* the first peak.
+
+    Returns
+    -------
+    dict
+        ``"compliance_10"``, ``"compliance_3dB"``, ``"compliance_6dB"`` for the end compliance
+        :math:`u(0)/F`; ``"edge_10"``, ``"edge_3dB"``, ``"edge_6dB"`` for the edge
+        transmissibility :math:`u(0)/u_0`; ``"compliance_antiresonance"`` and
+        ``"edge_antiresonance"``: the minima of :math:`|u(0)/F|` and :math:`|u(0)/u_0|`
+        between 0.25 and 0.95 of the first flexural frequency.
     """
     rig = plat.rigid()
     f_1, _ = _first_two(plat)
-
-    def comp(f):
-        return plat.compliance(f, [0.0])[:, 0]
-
-    def comp_rigid(f):
-        return rig.compliance(f, [0.0])[:, 0]
-
-    def trans(f):
-        return plat.transmissibility(f, [0.0])[:, 0]
-
-    def trans_rigid(f):
-        return rig.transmissibility(f, [0.0])[:, 0]
-
+    responses = {
+        "compliance": (lambda f: plat.compliance(f, [0.0])[:, 0],
+                       lambda f: rig.compliance(f, [0.0])[:, 0]),
+        "edge": (lambda f: plat.transmissibility(f, [0.0])[:, 0],
+                 lambda f: rig.transmissibility(f, [0.0])[:, 0]),
+    }
     out = {}
-    for name, tol in (("compliance_10", 0.1), ("compliance_3dB", math.sqrt(2) - 1),
-                      ("compliance_6dB", 1.0)):
-        out[name] = studies.rigid_band_limit(comp, comp_rigid, f_1, tol)
-    out["edge_10"] = studies.rigid_band_limit(trans, trans_rigid, f_1, 0.1)
-    out["edge_antiresonance"] = studies.resonance_peak(
-        lambda f: 1.0 / np.abs(trans(f)), 0.25 * f_1, 0.75 * f_1)[0]
+    for name, (flex, rigid) in responses.items():
+        out[f"{name}_10"] = studies.rigid_band_limit(flex, rigid, f_1, 0.1)
+        for db in (3, 6):
+            out[f"{name}_{db}dB"] = studies.rigid_band_limit(flex, rigid, f_1, decibels=db)
+        out[f"{name}_antiresonance"] = studies.resonance_peak(
+            lambda f, flex=flex: 1.0 / np.abs(flex(f)), 0.25 * f_1, 0.95 * f_1)[0]
     return out
 
 
