@@ -139,3 +139,22 @@ def test_cg_factors(plat):
     assert c["floor"][1] == pytest.approx(diam1, rel=5e-3)
     for v in c.values():
         assert np.all(v <= 2.0 + 1e-12) and np.all(v >= 1.0)
+
+
+# -- quasi-static bending and the isolation resonance -----------------------------------------
+def test_quasi_static_bending_is_not_amplified_by_the_isolation_resonance(plat):
+    q = E.quasi_static_amplification(plat)
+    # Floor: the bending follows the inertia force, m omega^2 u_cg, so it grows as
+    # f^2 |T_rigid(f)| from the isolation range to the plateau: no maximum, 1/13 at f0.
+    iso = ip.PneumaticIsolator(1.0, 16.0, 0.02)
+    T = np.abs(iso.transmissibility([q["f0"], q["f_hi"]]))
+    assert q["floor_maxima"].size == 0
+    assert q["floor_at_f0"] == pytest.approx((q["f0"] / q["f_hi"]) ** 2 * T[0] / T[1], rel=0.03)
+    # Force: one mild hump, at the damped rocking pair (|f_r| ~ 6.6 Hz), not at f0
+    rocking = plat.rigid().rigid_body_frequencies()[1]
+    pair = rocking[np.abs(rocking.real) > 1e-9 * np.abs(rocking)]
+    f_h, v_h = q["force_hump"]
+    assert q["force_maxima"].size == 1
+    assert f_h == pytest.approx(abs(pair[0]), rel=0.05)
+    assert 1.0 < v_h < 1.3
+    assert q["force_at_f0"] < 1.0

@@ -18,10 +18,14 @@ function                               what
 :func:`quasi_static_ratios`            relative displacement over the absolute edge motion
 :func:`cg_factors`                     relative displacement over the largest motion relative
                                        to the centre of mass
+:func:`quasi_static_amplification`     whether the isolation resonance amplifies the
+                                       quasi-static bending
 =====================================  ========================================================
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -37,6 +41,7 @@ __all__ = [
     "resonance_ratios",
     "quasi_static_ratios",
     "cg_factors",
+    "quasi_static_amplification",
 ]
 
 
@@ -255,3 +260,41 @@ def cg_factors(plat, f, n=2001):
         out[kind] = r.relative_displacement() / np.max(np.abs(r.flexural_displacement(x)), axis=1)
     return out
 
+
+
+def quasi_static_amplification(plat, f_lo=0.1, f_hi=None, n=600):
+    r"""Does the isolator resonance amplify the quasi-static bending? (paper, section B)
+
+    Scans the maximum relative displacement :math:`\Delta u` from ``f_lo`` to ``f_hi``
+    (default: 0.15 of the first flexural frequency, inside the rigid-body band) and compares
+    the value in the isolation-resonance range with the quasi-static plateau at ``f_hi``.
+
+    Returns
+    -------
+    dict
+        ``"floor_maxima"``, ``"force_maxima"``: frequencies of the interior local maxima of
+        :math:`\Delta u/u_0` and :math:`k\,\Delta u/F` (force at x = 0, flexural part), Hz;
+        ``"floor_at_f0"``, ``"force_at_f0"``: the value at the bounce frequency ``f0`` over
+        the plateau value at ``f_hi``; ``"force_hump"``: (frequency, value over the plateau)
+        of the largest force maximum below ``f_hi`` (``(nan, nan)`` if none);
+        ``"f0"``, ``"f_hi"``.
+    """
+    f_1 = float(plat.natural_frequencies(1)[0].real)
+    f_hi = 0.15 * f_1 if f_hi is None else float(f_hi)
+    f0 = float(plat.nominal_rigid_body_frequencies()[0])
+    f = np.geomspace(f_lo, f_hi, int(n))
+    f = np.sort(np.append(f, f0))
+    out = {"f0": f0, "f_hi": f_hi}
+    i0 = int(np.searchsorted(f, f0))
+    for kind in ("floor", "force"):
+        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
+        du = r.relative_displacement()
+        out[f"{kind}_maxima"] = local_maxima(f, du)
+        out[f"{kind}_at_f0"] = float(du[i0] / du[-1])
+        if kind == "force":
+            if out["force_maxima"].size:
+                j = int(np.argmax(np.where(np.isin(f, out["force_maxima"]), du, -np.inf)))
+                out["force_hump"] = (float(f[j]), float(du[j] / du[-1]))
+            else:
+                out["force_hump"] = (math.nan, math.nan)
+    return out

@@ -8,11 +8,18 @@ function                            figure / table
 :func:`fig17`                       Fig. 17, structural mass (mass x2, EI x2)
 :func:`fig18`                       Fig. 18, "super-structural" mass (mass x2, EI x4)
 :func:`fig19`                       Fig. 19 replaced by a model prediction: corner compliance of
-                                    203 mm and 305 mm honeycomb tables, 1.22 m x 2.44 m, in m/N
+                                    203 mm and 305 mm honeycomb tables, 1.22 m x 2.44 m, in m/N,
+                                    with markers at the shear-corrected f1
 :func:`inertia_figure`              book: relative displacement of the model against the
-                                    quasi-static inertia-force theory, base and mass x2
+                                    quasi-static inertia-force theory, base and mass x2, and
+                                    their ratio
 :func:`effects_rows`                the paper's bulleted lists of effects as computed rows
                                     (:func:`effects_table` renders them in colour)
+:func:`design_metrics`              book: every EI (x1, x2, x4) with and without doubled mass,
+                                    the paper's design rules measured (:func:`design_markdown`)
+:func:`cg_factors`                  two readings of "relative motion ~ 2 x motion relative to
+                                    the CG"
+:func:`denser_core`                 the paper's denser-core argument, with the core shear
 =================================  ===========================================================
 
 Each of Figs 15-18 has four panels, as the paper's captions: (a) transmissibility at the edge
@@ -20,8 +27,10 @@ x = 0, (b) maximum relative displacement per unit floor excitation, (c) dynamic 
 x = 0 and (d) maximum relative displacement per unit force; (c) and (d) are referred to the
 static compliance 1/k of the *base* case. Both curves of a panel are flexible-beam results,
 so the paper's thick/thin convention (which distinguishes models) cannot tell them apart:
-the base case is a wide light-grey line, the modified case a thick coloured line drawn over
-it (where the two coincide the grey shows as a halo), and rigid-body lines are thin.
+the base case is a solid grey line, the modified case a dashed coloured line of the same
+(thick) class drawn over it -- where the two coincide the line shows grey with coloured
+dashes -- and rigid-body lines are thin and near-black, on top. Fonts are sized for the
+~600-680 px at which a 7-inch figure is shown in the book.
 
 The isolators follow the load (:class:`isoplat.PneumaticIsolator`): doubling the mass doubles
 K_L, so f0 stays at 1 Hz in every scenario, as in the paper.
@@ -31,7 +40,7 @@ from __future__ import annotations
 
 import html
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.polynomial import polynomial as npoly
@@ -75,6 +84,10 @@ __all__ = [
     "effects_html",
     "effects_table",
     "bullet_checks",
+    "DESIGN_CASES",
+    "design_metrics",
+    "design_markdown",
+    "cg_factors",
     "free_beam_shape",
     "free_beam_constants",
     "quasi_static_relative_displacement",
@@ -86,6 +99,10 @@ __all__ = [
     "paper_tables",
     "sandwich_markdown",
     "shear_factor",
+    "denser_core",
+    "shear_frequency",
+    "CORE_SHEAR_PER_DENSITY",
+    "FIG19_YMIN",
     "fig19_peaks",
     "fig19_curves",
     "fig19",
@@ -100,10 +117,16 @@ F_MIN, F_MAX = 0.1, 2000.0
 F_QUASI_STATIC = 20.0
 #: A ratio within 1 +- THRESHOLD counts as "stays the same".
 THRESHOLD = 0.05
-#: Line width and colour of the base case in Figs 15-18 (wider than the modified case's line,
-#: so that it shows as a halo where the two coincide).
-LW_BASE = plotting.LW_FLEXIBLE + 1.6
-BASE_COLOR = "0.70"
+#: Line width and colour of the base case in Figs 15-18: a solid grey line, a little wider
+#: than the modified case's dashed line drawn over it (:data:`MODIFIED_DASHES`), so that where
+#: the two coincide the line shows grey with coloured dashes.
+LW_BASE = plotting.LW_FLEXIBLE + 1.2
+BASE_COLOR = "0.60"
+#: Dash pattern (offset, (on, off) in line widths) of the modified case in Figs 15-18.
+MODIFIED_DASHES = (0, (2.6, 1.3))
+#: Font sizes (pt) of the multi-panel figures of this chapter. A 7-inch figure is shown about
+#: 600-680 px wide in the book (scale ~0.7), so 11 pt ticks render at ~14 px.
+FONT_TICK, FONT_LABEL, FONT_LEGEND = 11.0, 11.5, 10.5
 
 
 # ----------------------------------------------------------------------------------------
@@ -287,20 +310,44 @@ def scenario_curves(base, modified, f=None, f_relative=None, k_ref=None):
 
 _PANELS = (
     ("a", r"$|u(0)/u_0|$", "(a) transmissibility, x = 0", (1e-7, 10.0)),
-    ("b", r"$\Delta u/u_0$", "(b) max. relative displacement, floor", (1e-6, 3.0)),
-    ("c", r"$k\,|u(0)/F|$ (base-case $1/k$)", "(c) dynamic compliance, x = 0", (1e-7, 10.0)),
-    ("d", r"$k\,\Delta u/F$ (base-case $1/k$)", "(d) max. relative displacement, force",
+    ("b", r"$\Delta u/u_0$", "(b) relative displacement, floor", (1e-6, 3.0)),
+    ("c", "$k\\,|u(0)/F|$\n(base-case $1/k$)", "(c) dynamic compliance, x = 0", (1e-7, 10.0)),
+    ("d", "$k\\,\\Delta u/F$\n(base-case $1/k$)", "(d) relative displacement, force",
      (3e-7, 0.3)),
 )
+
+
+def _legible(ax, title=None):
+    """Chapter font sizes on ``ax`` (ticks, labels, title), and y labels every 2nd decade
+    when the axis spans more than six decades (the tick labels stay apart)."""
+    from matplotlib.ticker import LogLocator
+
+    ax.tick_params(which="both", labelsize=FONT_TICK)
+    ax.xaxis.label.set_size(FONT_LABEL)
+    ax.yaxis.label.set_size(FONT_LABEL)
+    if title is not None:
+        ax.set_title(title, fontsize=FONT_LABEL)
+    if ax.get_yscale() == "log":
+        lo, hi = ax.get_ylim()
+        if math.log10(hi / lo) > 6.5:
+            ax.yaxis.set_major_locator(LogLocator(base=10.0, numticks=6))
+            ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(1.0,), numticks=30))
+    if ax.get_xscale() == "log":
+        lo, hi = ax.get_xlim()
+        if math.log10(hi / lo) > 4.5:  # 0.1-2000 Hz: 10^-1 ... 10^3 fit; keep every decade
+            ax.xaxis.set_major_locator(LogLocator(base=10.0, numticks=30))
 
 
 def scenario_figure(curves, label, color):
     """Draw :func:`scenario_curves` as the paper's 2 x 2 figure.
 
-    Base case: wide light-grey line; modified case (``label``): thick line in ``color``,
-    drawn over it; rigid platforms: thin lines.
+    Both cases are the full flexible model: the base case is a solid grey line
+    (:data:`LW_BASE`), the modified case (``label``) a dashed thick line in ``color`` drawn
+    over it, so that where the two coincide the line is grey with coloured dashes. Rigid
+    platforms are thin near-black lines drawn on top (solid: base, dash-dotted: modified).
+    One legend for the figure, above the panels.
     """
-    fig, axes = plotting.new_figure(2, 2, height=5.6)
+    fig, axes = plotting.new_figure(2, 2, height=6.9)
     axes = axes.ravel()
     lines = {}
     for ax, (p, ylabel, title, ylim) in zip(axes, _PANELS):
@@ -308,19 +355,24 @@ def scenario_figure(curves, label, color):
             ax, *curves[f"{p}_base"], color=BASE_COLOR, lw=LW_BASE, label="base case",
             zorder=2)
         lines[f"{p}_modified"] = plotting.plot_flexible(
-            ax, *curves[f"{p}_modified"], color=color, label=label, zorder=3)
+            ax, *curves[f"{p}_modified"], color=color, ls=MODIFIED_DASHES, label=label,
+            zorder=3)
         f_all = curves[f"{p}_base"][0]
         plotting.loglog_axes(ax, xlim=(f_all[0], f_all[-1]), ylim=ylim, ylabel=ylabel,
-                             xlabel="Frequency (Hz)", title=title)
+                             xlabel="Frequency (Hz)")
+        _legible(ax, title)
     lines["a_rigid"] = plotting.plot_rigid(axes[0], *curves["a_rigid"],
-                                           label="rigid body (both)", zorder=4)
-    lines["c_rigid_base"] = plotting.plot_rigid(axes[2], *curves["c_rigid_base"], color="0.25",
+                                           label="rigid body (both cases)", zorder=4)
+    lines["c_rigid_base"] = plotting.plot_rigid(axes[2], *curves["c_rigid_base"], color="0.1",
                                                 label="rigid body, base", zorder=4)
     lines["c_rigid_modified"] = plotting.plot_rigid(
-        axes[2], *curves["c_rigid_modified"], color=color, ls=(0, (4, 2)),
-        label="rigid body, modified", zorder=4)
-    plotting.legend(axes[0], loc="lower left", fontsize=7.5)
-    plotting.legend(axes[2], loc="lower left", fontsize=7.5)
+        axes[2], *curves["c_rigid_modified"], color="0.1", ls=(0, (6, 2, 1.5, 2)),
+        label="rigid body, modified", zorder=5)
+    # one legend: in (a) the rigid-body line is the same for both cases (see its label)
+    handles = [lines[k] for k in ("c_base", "c_modified", "c_rigid_base", "c_rigid_modified")]
+    plotting.legend(fig, handles=handles, labels=[h.get_label() for h in handles],
+                    loc="outside upper center", ncols=2, fontsize=FONT_LEGEND,
+                    handlelength=3.4)
     fig.isoplat_lines = lines
     return fig
 
@@ -610,15 +662,95 @@ def effects_table(rows, threshold=THRESHOLD):
     return _HTML(effects_html(rows, threshold))
 
 
+#: Short names of the metrics, for the reasons of the checks table (Markdown, breakable).
+_SHORT_NAMES = {
+    "first_flexural": "first flexural frequency",
+    "resonances_below": "number of resonances",
+    "rigid_band": "rigid band",
+    "quasi_static_floor": "quasi-static \u0394u/u0",
+    "peak_transmissibility": "peak \\|u(0)/u0\\|",
+    "peak_relative_floor": "peak \u0394u/u0",
+    "rigid_line": "rigid-body line",
+    "quasi_static_force": "quasi-static k\u0394u/F",
+    "peak_compliance": "peak k\\|u(0)/F\\|",
+    "peak_relative_force": "peak k\u0394u/F",
+}
+
+
 def bullet_checks(rows, threshold=THRESHOLD):
     """One :class:`isoplat.report.Check` per bullet: ratio against its scaling law."""
     out = []
     for r in rows:
-        reason = (f"{r.metric} x{r.ratio:.3f}: {r.effect} (\u00b1{threshold:.0%}); "
-                  f"scaling law {r.law} gives x{r.expected:.3g}")
+        name = _SHORT_NAMES.get(r.metric, r.metric)
+        reason = (f"{name} \u00d7{r.ratio:.3f}: {r.effect} (\u00b1{threshold:.0%}); "
+                  f"scaling law {r.law} gives \u00d7{r.expected:.3g}")
         out.append(Check(f"Fig. {r.figure}: {r.bullet}", r.claim, r.ratio, r.expected,
                          r.agrees, reason, rtol=r.rtol, atol=0.0, fmt=".3f"))
     return out
+
+
+# ----------------------------------------------------------------------------------------
+# Mass at fixed bending stiffness: the paper's design claims, measured
+# ----------------------------------------------------------------------------------------
+#: (mass factor, EI factor) of the design comparison: each EI with and without doubled mass.
+DESIGN_CASES = ((1.0, 1.0), (2.0, 1.0), (1.0, 2.0), (2.0, 2.0), (1.0, 4.0), (2.0, 4.0))
+
+_DESIGN_COLUMNS = (
+    ("first_flexural", "f1 (Hz)", ".1f"),
+    ("peak_transmissibility", "peak \\|u(0)/u0\\|", ".4f"),
+    ("peak_relative_floor", "peak \u0394u/u0", ".4f"),
+    ("peak_compliance", "peak k\\|u(0)/F\\|", ".5f"),
+    ("peak_relative_force", "peak k\u0394u/F", ".5f"),
+    ("quasi_static_force", "quasi-static k\u0394u/F, {fq:g} Hz", ".2e"),
+    ("rigid_line", "rigid-body line k\\|u(0)/F\\|, {fq:g} Hz", ".5f"),
+)
+
+
+def design_metrics(base=None, cases=DESIGN_CASES, f_quasi_static=F_QUASI_STATIC, f_max=F_MAX,
+                   known=None):
+    """:func:`isoplat.studies.platform_metrics` of ``base`` scaled by each (mass, EI) factor
+    pair of ``cases``, all referred to the base case's k: ``{(mass, EI): PlatformMetrics}``.
+
+    ``known``: the :func:`scenario_metrics` of the same ``base``, ``f_quasi_static`` and
+    ``f_max``, if already computed; the cases of Figs 15-18 and the base case are taken from it
+    instead of being recomputed.
+    """
+    base = paper_platform() if base is None else base
+    k = base.static_stiffness
+    reuse = {}
+    if known is not None:
+        reuse[1.0, 1.0] = known["base"]
+        for n, s in SCENARIOS.items():
+            reuse[s.mass, s.stiffness] = known[n]
+    out = {}
+    for m, s in cases:
+        key = (float(m), float(s))
+        out[key] = reuse.get(key) or studies.platform_metrics(
+            scaled_platform(base, m, s), k, f_quasi_static=f_quasi_static, f_max=f_max)
+    return out
+
+
+def design_markdown(metrics, f_quasi_static=F_QUASI_STATIC):
+    """Markdown table of :func:`design_metrics`: one column per (mass, EI) case, grouped by EI.
+
+    Compliances and relative displacements under the force are referred to the base case's
+    1/k (as Figs 15-18), so that cases of one EI compare physical responses to the same force.
+    """
+    cases = sorted(metrics, key=lambda c: (c[1], c[0]))
+    head = ["metric"] + [f"EI \u00d7{s:g}, m \u00d7{m:g}" for m, s in cases]
+    rows = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for name, label, fmt in _DESIGN_COLUMNS:
+        vals = [_fmt_num(getattr(metrics[c], name), fmt) for c in cases]
+        rows.append("| " + " | ".join([label.format(fq=f_quasi_static)] + vals) + " |")
+    return "\n".join(rows)
+
+
+def _fmt_num(v, fmt):
+    text = format(v, fmt)
+    if "e" in text:  # 2.340e-05 -> 2.340e-5: narrower columns
+        mant, exp = text.split("e")
+        text = f"{mant}e{int(exp)}"
+    return text
 
 
 # ----------------------------------------------------------------------------------------
@@ -667,6 +799,33 @@ def free_beam_constants(n=200001):
         "force_cg": float(np.ptp(s) / np.max(np.abs(s))),
         "floor_cg": float(np.ptp(sym) / np.max(np.abs(sym))),
     }
+
+
+def cg_factors(plat, f, kind, n=2001):
+    r"""Two readings of the paper's "relative motion ~ motion relative to the CG, by ~2".
+
+    For each frequency, the maximum relative displacement :math:`\Delta u`
+    (:meth:`Response.relative_displacement`) divided by
+
+    * ``"flexural"``: :math:`\max_x|w(x)|`, with :math:`w` the flexural displacement (u minus
+      the mass-weighted rigid-body part: motion relative to the CG *frame*, translating and
+      rotating with the rigid-body motion);
+    * ``"centre"``: :math:`\max_x|w(x) - w(L/2)|`, motion relative to the material point at
+      the centre of the beam (for floor motion :math:`w(x) - w(L/2) = u(x) - u(L/2)`).
+
+    Returns ``{"flexural": (f.size,), "centre": (f.size,)}``; maxima over ``n`` points.
+    """
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    if kind not in ("floor", "force"):
+        raise ValueError(f"kind must be 'floor' or 'force', got {kind!r}")
+    r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
+    L = plat.beam.length
+    x = np.linspace(0.0, L, n)
+    w = r.flexural_displacement(x)
+    wc = r.flexural_displacement([L / 2])
+    du = r.relative_displacement()
+    return {"flexural": du / np.max(np.abs(w), axis=1),
+            "centre": du / np.max(np.abs(w - wc), axis=1)}
 
 
 def quasi_static_relative_displacement(plat, f, kind):
@@ -718,49 +877,96 @@ def quasi_static_relative_displacement(plat, f, kind):
     return ip.curve_diameter(g, f.size, n_grid=41)[0]
 
 
-def inertia_curves(base=None, mass=2.0, f=None):
-    """Model and quasi-static theory of the relative displacement, base and mass x ``mass``.
+def inertia_curves(base=None, mass=2.0, f=None, n_markers=20):
+    r"""Model and quasi-static theory of the relative displacement, base and mass x ``mass``.
 
-    Keys ``{floor,force}_{base,mass}`` (the model: :meth:`Response.relative_displacement`)
-    and ``{floor,force}_{base,mass}_qs`` (:func:`quasi_static_relative_displacement`); force
-    curves are referred to the base case's 1/k.
+    Keys (``*`` is ``base`` or ``mass``; force curves referred to the base case's 1/k):
+
+    * ``{floor,force}_*`` -- the model, :meth:`Response.relative_displacement`, at ``f``;
+    * ``{floor,force}_*_qs`` -- :func:`quasi_static_relative_displacement` at about
+      ``n_markers`` of the frequencies ``f`` (drawn as markers);
+    * ``{floor,force}_*_ratio`` -- model / theory at ``f``;
+    * ``{floor,force}_*_amp`` -- the single-mode dynamic amplification
+      :math:`1/(1 - f^2/f_1^2)`, with :math:`f_1` the platform's first flexural root (real
+      part), below :math:`0.9 f_1`: what the quasi-static theory leaves out.
     """
     base = paper_platform() if base is None else base
     heavy = scaled_platform(base, mass=mass)
     f = np.geomspace(0.1, 100.0, 120) if f is None else np.asarray(f, dtype=float)
+    step = max(1, int(round(f.size / n_markers)))
     k = base.static_stiffness
     out = {}
     for name, p in (("base", base), ("mass", heavy)):
-        out[f"floor_{name}"] = (f, p.floor_response(f).relative_displacement())
-        out[f"force_{name}"] = (f, k * p.force_response(f, 0.0).relative_displacement())
-        out[f"floor_{name}_qs"] = (f, quasi_static_relative_displacement(p, f, "floor"))
-        out[f"force_{name}_qs"] = (f, k * quasi_static_relative_displacement(p, f, "force"))
+        f1 = float(p.natural_frequencies(1)[0].real)
+        below = f[f < 0.9 * f1]
+        for kind in ("floor", "force"):
+            resp = p.floor_response(f) if kind == "floor" else p.force_response(f, 0.0)
+            scale = 1.0 if kind == "floor" else k
+            model = resp.relative_displacement()
+            theory = quasi_static_relative_displacement(p, f, kind)
+            out[f"{kind}_{name}"] = (f, scale * model)
+            out[f"{kind}_{name}_qs"] = (f[::step], scale * theory[::step])
+            out[f"{kind}_{name}_ratio"] = (f, model / theory)
+            out[f"{kind}_{name}_amp"] = (below, 1.0 / (1.0 - (below / f1) ** 2))
     return out
 
 
 def inertia_figure(base=None, mass=2.0, f=None):
-    """Book figure: relative displacement, model (thick) and quasi-static theory (dashed)."""
+    """Book figure: relative displacement of the model against the quasi-static theory.
+
+    Top: the model (thick; solid grey base case, dashed coloured mass x ``mass``) and the
+    theory (markers: open circles base, crosses mass x ``mass``). Bottom: model / theory, with
+    the single-mode amplification 1/(1 - f^2/f1^2) (thin dashed) for comparison.
+    """
+    from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
+
     c = inertia_curves(base, mass, f)
-    fig, axes = plotting.new_figure(1, 2, height=3.3)
+    fig, axes = plotting.new_figure(2, 2, height=6.8)
     color = SCENARIOS[15].color
+    heavy = f"mass \u00d7{mass:g}"
     lines = {}
-    titles = {"floor": "(a) floor excitation, $\\Delta u/u_0$",
-              "force": "(b) force at x = 0, $k\\,\\Delta u/F$"}
-    for ax, kind in zip(axes, ("floor", "force")):
+    titles = {"floor": ("(a) floor excitation", "(c) floor: model / theory"),
+              "force": ("(b) force at x = 0", "(d) force: model / theory")}
+    ylabels = {"floor": "$\\Delta u/u_0$", "force": "$k\\,\\Delta u/F$ (base-case $1/k$)"}
+    for j, kind in enumerate(("floor", "force")):
+        top, bottom = axes[0, j], axes[1, j]
         lines[f"{kind}_base"] = plotting.plot_flexible(
-            ax, *c[f"{kind}_base"], color=BASE_COLOR, lw=LW_BASE, label="base case")
+            top, *c[f"{kind}_base"], color=BASE_COLOR, lw=LW_BASE, label="model, base case",
+            zorder=2)
         lines[f"{kind}_mass"] = plotting.plot_flexible(
-            ax, *c[f"{kind}_mass"], color=color, label=f"mass \u00d7{mass:g}")
+            top, *c[f"{kind}_mass"], color=color, ls=MODIFIED_DASHES, label=f"model, {heavy}",
+            zorder=3)
         lines[f"{kind}_base_qs"] = plotting.plot_reference(
-            ax, *c[f"{kind}_base_qs"], color="0.2", label="quasi-static theory, base")
+            top, *c[f"{kind}_base_qs"], color="0.1", ls="none", marker="o", ms=6.5,
+            mfc="none", mew=1.1, label="quasi-static theory, base", zorder=4)
         lines[f"{kind}_mass_qs"] = plotting.plot_reference(
-            ax, *c[f"{kind}_mass_qs"], color="0.2", ls=":", lw=1.4,
-            label=f"quasi-static theory, mass \u00d7{mass:g}")
+            top, *c[f"{kind}_mass_qs"], color="0.1", ls="none", marker="x", ms=5.5, mew=1.1,
+            label=f"quasi-static theory, {heavy}", zorder=5)
+        lines[f"{kind}_base_ratio"] = plotting.plot_flexible(
+            bottom, *c[f"{kind}_base_ratio"], color=BASE_COLOR, lw=LW_BASE, zorder=2,
+            label="model / theory, base case")
+        lines[f"{kind}_mass_ratio"] = plotting.plot_flexible(
+            bottom, *c[f"{kind}_mass_ratio"], color=color, ls=MODIFIED_DASHES, zorder=3,
+            label=f"model / theory, {heavy}")
+        lines[f"{kind}_base_amp"] = plotting.plot_reference(
+            bottom, *c[f"{kind}_base_amp"], color="0.1", zorder=4,
+            label="$1/(1 - f^2/f_1^2)$, each case")
+        lines[f"{kind}_mass_amp"] = plotting.plot_reference(
+            bottom, *c[f"{kind}_mass_amp"], color="0.1", zorder=4)
         f_all = c[f"{kind}_base"][0]
-        plotting.loglog_axes(ax, xlim=(f_all[0], f_all[-1]), xlabel="Frequency (Hz)",
-                             title=titles[kind])
-    axes[0].set_ylabel("max. relative displacement (non-dim.)")
-    plotting.legend(axes[0], loc="lower right", fontsize=7.0)
+        plotting.loglog_axes(top, xlim=(f_all[0], f_all[-1]), ylabel=ylabels[kind])
+        plotting.loglog_axes(bottom, xlim=(f_all[0], f_all[-1]), ylim=(0.9, 2.6),
+                             xlabel="Frequency (Hz)", ylabel="model / theory")
+        bottom.yaxis.set_major_locator(FixedLocator([1.0, 1.5, 2.0, 2.5]))
+        bottom.yaxis.set_major_formatter(ScalarFormatter())
+        bottom.yaxis.set_minor_locator(FixedLocator([0.9, 1.1, 1.2, 1.3, 1.4]))
+        bottom.yaxis.set_minor_formatter(NullFormatter())
+        _legible(top, titles[kind][0])
+        _legible(bottom, titles[kind][1])
+    handles = [lines[k] for k in ("floor_base", "floor_mass", "floor_base_qs", "floor_mass_qs",
+                                  "floor_base_amp")]
+    plotting.legend(fig, handles=handles, labels=[h.get_label() for h in handles],
+                    loc="outside upper center", ncols=2, fontsize=FONT_LEGEND)
     fig.isoplat_lines = lines
     return fig
 
@@ -803,6 +1009,12 @@ def similarity_residuals(a, b, f=None, f_relative=None, k_ref=None):
 # ----------------------------------------------------------------------------------------
 # Fig. 19: thickness of a honeycomb table (model prediction, not the paper's measurement)
 # ----------------------------------------------------------------------------------------
+#: Assumed transverse shear modulus of the honeycomb core per unit core density, Pa m^3/kg:
+#: 1 GPa at 160 kg/m^3 (steel honeycomb, ~2 % relative density). Honeycomb shear moduli scale
+#: about linearly with the relative density, so a denser core is also a stiffer one in shear.
+CORE_SHEAR_PER_DENSITY = 1.0e9 / 160.0
+
+
 @dataclass(frozen=True)
 class SandwichTable:
     r"""A honeycomb sandwich table as a beam along its length (the book's assumptions).
@@ -810,7 +1022,9 @@ class SandwichTable:
     Bending stiffness from the face sheets only, :math:`EI = E_f t_f b h^2/2` with
     :math:`h = H - t_f` the distance between the face-sheet mid-planes (the sheets' own
     bending, :math:`E_f b t_f^3/6`, and the core's are neglected); mass = face sheets + core +
-    a fixed edge/side mass.
+    side panels (of the table's full height H around its perimeter, so they grow with H) +
+    an optional fixed extra mass. The core's shear modulus enters only :func:`shear_factor`
+    (the beam itself is Bernoulli-Euler: :attr:`f1` is an upper bound).
     """
 
     thickness: float
@@ -820,6 +1034,9 @@ class SandwichTable:
     face_modulus: float
     face_density: float
     core_density: float
+    core_shear_modulus: float
+    side_thickness: float
+    side_density: float
     edge_mass: float
     loss_factor: float
 
@@ -844,9 +1061,15 @@ class SandwichTable:
         return self.core_density * self.core_height * self.length * self.width
 
     @property
+    def side_mass(self) -> float:
+        """Side panels, full height H around the perimeter 2 (L + b), kg."""
+        perimeter = 2.0 * (self.length + self.width)
+        return self.side_density * self.side_thickness * self.thickness * perimeter
+
+    @property
     def mass(self) -> float:
         """Total mass, kg."""
-        return self.face_mass + self.core_mass + self.edge_mass
+        return self.face_mass + self.core_mass + self.side_mass + self.edge_mass
 
     @property
     def bending_stiffness(self) -> float:
@@ -861,23 +1084,34 @@ class SandwichTable:
 
     @property
     def f1(self) -> float:
-        """First free-free flexural frequency of the beam model, Hz."""
+        """First free-free flexural frequency of the Bernoulli-Euler beam model, Hz."""
         return self.beam.f1
+
+    @property
+    def f1_shear(self) -> float:
+        """:attr:`f1` times :func:`shear_factor` with the table's core shear modulus, Hz."""
+        return self.f1 * shear_factor(self)
 
 
 def sandwich_table(thickness, length=2.44, width=1.22, face_thickness=4.8e-3,
                    face_modulus=200e9, face_density=7850.0, core_density=160.0,
-                   edge_mass=30.0, loss_factor=0.01):
+                   core_shear_modulus=None, side_thickness=2.0e-3, side_density=7850.0,
+                   edge_mass=0.0, loss_factor=0.01):
     """A :class:`SandwichTable`; defaults: 4.8 mm steel skins, steel honeycomb 160 kg/m^3.
 
     The defaults are the book's assumptions for a 1.22 m x 2.44 m optical table, not data of a
     particular product: steel face sheets (E = 200 GPa, 7850 kg/m^3) 4.8 mm thick, a steel
-    honeycomb core of 160 kg/m^3 (0.25 mm foil, ~25 mm cells: relative density ~2 %), 30 kg
-    of edge trim and side panels independent of the thickness, loss factor 0.01 (structural
-    damping only, as the paper's tables).
+    honeycomb core of 160 kg/m^3 (0.25 mm foil, ~25 mm cells: relative density ~2 %) with a
+    shear modulus proportional to its density (:data:`CORE_SHEAR_PER_DENSITY`: 1 GPa at
+    160 kg/m^3) unless ``core_shear_modulus`` is given, 2 mm steel side panels of the table's
+    height around the perimeter, no other mass (``edge_mass``, kg, fixed), loss factor 0.01
+    (structural damping only, as the paper's tables).
     """
+    if core_shear_modulus is None:
+        core_shear_modulus = CORE_SHEAR_PER_DENSITY * core_density
     return SandwichTable(float(thickness), float(length), float(width), float(face_thickness),
                          float(face_modulus), float(face_density), float(core_density),
+                         float(core_shear_modulus), float(side_thickness), float(side_density),
                          float(edge_mass), float(loss_factor))
 
 
@@ -886,33 +1120,55 @@ def paper_tables(**kw):
     return {"203": sandwich_table(0.203, **kw), "305": sandwich_table(0.305, **kw)}
 
 
-def shear_factor(table, core_shear_modulus):
+def denser_core(table, factor=2.0):
+    """``table`` with its core ``factor`` times denser: core mass and core shear modulus
+    both x ``factor`` (shear modulus proportional to density), face sheets unchanged."""
+    return replace(table, core_density=factor * table.core_density,
+                   core_shear_modulus=factor * table.core_shear_modulus)
+
+
+def shear_factor(table, core_shear_modulus=None):
     r"""Rough reduction of f1 by the core's shear compliance (Timoshenko-type estimate).
 
     :math:`f_1/f_{1,EB} \approx [1 + (\beta_1/L)^2\,EI/S]^{-1/2}` with the sandwich shear
     stiffness :math:`S = G_c b h^2/t_c` (:math:`t_c` the core height). Exact for a simply
     supported mode with :math:`\beta_1 = \pi`; used here with the free-free
     :math:`\beta_1` (first root of :math:`\cos\beta\cosh\beta = 1`) only to gauge the size of
-    the effect.
+    the effect. ``core_shear_modulus`` (Pa) defaults to the table's own.
     """
+    G = table.core_shear_modulus if core_shear_modulus is None else core_shear_modulus
     beta1 = float(free_free_roots(1)[0])
-    S = core_shear_modulus * table.width * table.face_distance**2 / table.core_height
+    S = G * table.width * table.face_distance**2 / table.core_height
     return 1.0 / math.sqrt(1.0 + (beta1 / table.length) ** 2 * table.bending_stiffness / S)
 
 
-def sandwich_markdown(tables, core_shear_modulus=None):
+def shear_frequency(table, core_shear_modulus=None):
+    r"""First frequency of the sandwich as a pure shear beam (no bending compliance), Hz.
+
+    :math:`f_s = (\beta_1/L)\sqrt{S L/m}/2\pi`, :math:`S = G_c b h^2/t_c`: with the
+    Bernoulli-Euler :math:`f_1` it gives the shear-corrected frequency of
+    :func:`shear_factor` as :math:`1/f^2 = 1/f_1^2 + 1/f_s^2` (Dunkerley's combination).
+    """
+    G = table.core_shear_modulus if core_shear_modulus is None else core_shear_modulus
+    beta1 = float(free_free_roots(1)[0])
+    S = G * table.width * table.face_distance**2 / table.core_height
+    return beta1 / table.length * math.sqrt(S * table.length / table.mass) / (2 * math.pi)
+
+
+def sandwich_markdown(tables, shear=True):
     """Markdown table of the sandwich tables: h, masses, EI, f1 (and the shear estimate)."""
-    head = ["table H (mm)", "h (mm)", "mass: sheets + core + edge (kg)", "m (kg)",
-            "EI (N m\u00b2)", "f1, beam (Hz)"]
-    if core_shear_modulus is not None:
-        head.append(f"f1 with core shear, G_c = {core_shear_modulus / 1e9:g} GPa (Hz)")
+    head = ["table H (mm)", "h (mm)", "mass: sheets + core + sides (kg)", "m (kg)",
+            "EI (N m\u00b2)", "f1, Bernoulli-Euler (Hz)"]
+    if shear:
+        head.append("f1 with core shear (Hz)")
     rows = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for t in tables.values():
+        extra = f" + {t.edge_mass:.0f}" if t.edge_mass else ""
         vals = [f"{t.thickness * 1e3:.0f}", f"{t.face_distance * 1e3:.1f}",
-                f"{t.face_mass:.0f} + {t.core_mass:.0f} + {t.edge_mass:.0f}", f"{t.mass:.0f}",
-                f"{t.bending_stiffness:.3g}", f"{t.f1:.0f}"]
-        if core_shear_modulus is not None:
-            vals.append(f"\u2248 {t.f1 * shear_factor(t, core_shear_modulus):.0f}")
+                f"{t.face_mass:.0f} + {t.core_mass:.0f} + {t.side_mass:.0f}{extra}",
+                f"{t.mass:.0f}", f"{t.bending_stiffness:.3g}", f"{t.f1:.0f}"]
+        if shear:
+            vals.append(f"\u2248 {t.f1_shear:.0f} (G_c = {t.core_shear_modulus / 1e9:.3g} GPa)")
         rows.append("| " + " | ".join(vals) + " |")
     return "\n".join(rows)
 
@@ -932,11 +1188,18 @@ def fig19_peaks(tables=None, isolator=None):
     return out
 
 
+#: Lower end of the y axis of Fig. 19 (m/N); the shear markers start there.
+FIG19_YMIN = 1e-11
+
+
 def fig19_curves(tables=None, isolator=None, f=None):
     """Curves of the Fig. 19 replacement: corner compliance |u(0)/F| of each table, m/N.
 
-    Keys ``"t<name>"`` (flexible beam on load-following isolators at the ends, force and
-    response at the corner x = 0) and ``"rigid_<name>"`` (the same platform, rigid).
+    Keys ``"t<name>"`` (Bernoulli-Euler beam on load-following isolators at the ends, force
+    and response at the corner x = 0), ``"rigid_<name>"`` (the same platform, rigid) and
+    ``"shear_<name>"``: a vertical marker at the table's :attr:`SandwichTable.f1_shear`, from
+    the bottom of the plot to the height of the Bernoulli-Euler first peak
+    (:func:`fig19_peaks`).
     """
     tables = paper_tables() if tables is None else tables
     iso = ip.PneumaticIsolator(f0=1.0, R=16.0, tau=0.02) if isolator is None else isolator
@@ -945,32 +1208,47 @@ def fig19_curves(tables=None, isolator=None, f=None):
         f = np.unique(np.concatenate(
             [studies.frequency_grid(p, 1.0, F_MAX, 1200) for p in plats.values()]))
     f = np.asarray(f, dtype=float)
+    peaks = fig19_peaks(tables, iso)
     out = {}
     for n, p in plats.items():
         out[f"t{n}"] = (f, np.abs(p.compliance(f, [0.0], at=0.0)[:, 0]))
         out[f"rigid_{n}"] = (f, np.abs(p.rigid().compliance(f, [0.0], at=0.0)[:, 0]))
+        fs = tables[n].f1_shear
+        out[f"shear_{n}"] = (np.array([fs, fs]), np.array([FIG19_YMIN, peaks[n][1]]))
     return out
 
 
 def fig19(tables=None, isolator=None, f=None):
-    """Fig. 19 replaced by the model: corner compliances of 203 mm and 305 mm tables (m/N)."""
+    """Fig. 19 replaced by the model: corner compliances of 203 mm and 305 mm tables (m/N).
+
+    Thick: the Bernoulli-Euler beams; thin dashed: the same tables as rigid bodies; dotted
+    verticals ending in a triangle: the first flexural frequency with the core's shear
+    compliance (:func:`shear_factor`), where the first peak moves (the plotted peaks are at
+    the Bernoulli-Euler f1, an upper bound).
+    """
     tables = paper_tables() if tables is None else tables
     c = fig19_curves(tables, isolator, f)
-    fig, ax = plotting.new_figure(height=3.6)
+    fig, ax = plotting.new_figure(height=4.2)
     colors = dict(zip(tables, (plotting.COLORS[1], plotting.COLORS[0], plotting.COLORS[2])))
     lines = {}
     for n, t in tables.items():
         lines[f"t{n}"] = plotting.plot_flexible(
             ax, *c[f"t{n}"], color=colors[n],
-            label=f"{t.thickness * 1e3:.0f} mm table (m = {t.mass:.0f} kg, f1 = {t.f1:.0f} Hz)")
+            label=f"{t.thickness * 1e3:.0f} mm: m = {t.mass:.0f} kg, f1 = {t.f1:.0f} Hz")
     for n, t in tables.items():
         lines[f"rigid_{n}"] = plotting.plot_rigid(
             ax, *c[f"rigid_{n}"], color=colors[n], ls=(0, (4, 2)),
             label=f"{t.thickness * 1e3:.0f} mm, rigid body")
+    for n, t in tables.items():
+        lines[f"shear_{n}"] = plotting.plot_reference(
+            ax, *c[f"shear_{n}"], color=colors[n], ls=":", lw=1.6, marker="v", ms=7,
+            markevery=[1], label=f"{t.thickness * 1e3:.0f} mm, f1 with core shear "
+            f"\u2248 {t.f1_shear:.0f} Hz", zorder=4)
     f_all = c[f"t{next(iter(tables))}"][0]
     plotting.loglog_axes(ax, xlim=(f_all[0], f_all[-1]), xlabel="Frequency (Hz)",
                          ylabel="corner compliance $|u(0)/F|$ (m/N)")
-    ax.set_ylim(1e-11, 3e-4)
-    plotting.legend(ax, loc="lower left", fontsize=7.5)
+    ax.set_ylim(FIG19_YMIN, 3e-4)
+    _legible(ax)
+    plotting.legend(ax, loc="lower left", fontsize=FONT_LEGEND - 0.5, ncols=1)
     fig.isoplat_lines = lines
     return fig
