@@ -280,3 +280,18 @@ def test_roots_with_strongly_coupled_dampers(plat, beam, iso):
         assert abs(r - ref) < 1e-9 * abs(ref)
     assert abs(roots[0] - plat.natural_frequencies(1)[0]) > 10  # strongly moved by the dampers
     assert roots[0].imag / roots[0].real > 0.05  # and heavily damped
+
+
+def test_rigid_body_frequencies_without_orifice_damping(beam):
+    # tau = 0: K = K_L at every frequency, so the isolation modes are undamped pairs at f0 and
+    # sqrt(3) f0 on a rigid beam; the relaxation root i/(2 pi tau) is at infinity.
+    p = ip.Platform(beam, ip.PneumaticIsolator(f0=1.0, R=16.0, tau=0.0))
+    rigid = p.rigid().rigid_body_frequencies()
+    np.testing.assert_allclose(rigid[:, :2].real, [[-1.0, 1.0], [-3**0.5, 3**0.5]], rtol=1e-12)
+    assert np.all(np.isinf(rigid[:, 2].imag))
+    flex = p.rigid_body_frequencies()
+    # the beam bends a little under its own inertia: slightly lower, lightly damped (eta)
+    lower = rigid[:, 1].real
+    assert np.all((flex[:, 1].real < lower) & (flex[:, 1].real > 0.999 * lower))
+    assert np.all((flex[:, :2].imag > 0) & (flex[:, :2].imag < 1e-5))
+    np.testing.assert_allclose(flex[:, 0], -flex[:, 1].conj(), rtol=1e-15)

@@ -60,6 +60,14 @@ def _refined_isolation_roots(platform, det):
     _, R, tau = platform.isolator_parameters[0]
     out = np.empty((2, 3), dtype=complex)
     for j, om in enumerate(2 * np.pi * platform.nominal_rigid_body_frequencies()):
+        if tau == 0.0:
+            # K = K_L at every frequency: a pair, and the chamber-relaxation root i/tau has
+            # gone to infinity. The pair is mirrored (-conj) rather than refined at -f, where
+            # the beam's constant loss factor would act with the wrong sign.
+            g = om / (2 * np.pi)
+            r = _secant(det, complex(g), complex(g) * (1 + 1e-6) + 1e-9j)
+            out[j] = [-r.conjugate(), r, complex(0.0, np.inf)]
+            continue
         w = np.roots([1j * tau, 1.0, -1j * R * tau * om**2, -(om**2)]) / (2 * np.pi)
         w = sorted(w, key=lambda z: (abs(z), z.real))
         out[j] = [_secant(det, complex(g), complex(g) * (1 + 1e-6) + 1e-9j) for g in w]
@@ -124,7 +132,9 @@ class RigidPlatform(PlatformBase):
         oscillating pair near 6.6 Hz (rocking on the stiff K_H springs, damping ratio ~0.56):
         nothing resonates at f0 or sqrt(3) f0, which shows as a shallow transmissibility peak
         and a compliance without a peak. Each root is refined on the full characteristic
-        equation det A(f) = 0 (dampers included). Im f > 0 decays (e^{+i omega t}).
+        equation det A(f) = 0 (dampers included). Im f > 0 decays (e^{+i omega t}). With
+        tau = 0 each mode is an undamped pair :math:`\pm\Omega_j/2\pi` and the third root,
+        :math:`i/(2\pi\tau)`, is returned as ``inf * 1j``.
         """
         def det(fc):
             a11, a12, a22, _, _ = self._matrix(np.array([fc], dtype=complex))
