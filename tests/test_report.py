@@ -36,3 +36,27 @@ def test_every_verdict_but_reproduces_needs_a_reason(verdict):
 def test_unknown_verdict_is_a_value_error():
     with pytest.raises(ValueError, match="reproduces must be"):
         _row(reproduces="maybe")
+
+
+def test_glue_emits_what_myst_nb_reads(monkeypatch):
+    import IPython.display
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display",
+                        lambda data, raw, metadata: shown.append((data, metadata)))
+    from isoplat.report import GLUE_PREFIX, glue
+
+    assert glue("ch1_onset", 1.9036, ".2f") == "1.90"
+    data, meta = shown[0]
+    assert data == {GLUE_PREFIX + "text/markdown": "1.90"}
+    assert meta == {"scrapbook": {"name": "ch1_onset", "mime_prefix": GLUE_PREFIX}}
+    # the markdown entry and the key metadata of myst-nb's own glue of a Markdown object
+    # (which also carries a text/plain repr that {glue:md} does not read)
+    from IPython.display import Markdown
+    from myst_nb import glue as mystnb_glue
+
+    mystnb_glue("ch1_onset", Markdown("1.90"), display=False)
+    md = GLUE_PREFIX + "text/markdown"
+    assert shown[1][0][md] == data[md] and shown[1][1]["scrapbook"] == meta["scrapbook"]
+    with pytest.raises(ValueError, match="key"):
+        glue("bad key", 1.0)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["Check", "checks_table"]
+__all__ = ["Check", "checks_table", "glue"]
 
 _VERDICTS = {
     True: "reproduces",
@@ -115,3 +115,32 @@ def checks_table(checks):
     except ImportError:  # plain Python: the text is the table
         return text
     return Markdown(text)
+
+
+#: MIME prefix myst-nb reads glued values under (``myst_nb.glue(..., display=False)``).
+GLUE_PREFIX = "application/papermill.record/"
+
+
+def glue(key, value, fmt=None):
+    """Make a computed number available to the book's text as ``{glue:md}`key```.
+
+    Emits exactly what ``myst_nb.glue(key, Markdown(text), display=False)`` emits (a hidden
+    ``text/markdown`` output tagged with the key), without importing myst-nb, nbformat and
+    jsonschema into the kernel (about a second per notebook). ``value`` is formatted with
+    ``fmt`` (e.g. ``".3g"``), or used as it is if it is a string.
+
+    Returns
+    -------
+    str
+        The text glued.
+    """
+    text = value if isinstance(value, str) else format(value, fmt or "")
+    if not isinstance(key, str) or not key.replace("_", "").replace("-", "").isalnum():
+        raise ValueError(f"key must be letters, digits, '_' or '-', got {key!r}")
+    try:
+        from IPython.display import display
+    except ImportError:  # plain Python: nothing to glue into
+        return text
+    display({GLUE_PREFIX + "text/markdown": text}, raw=True,
+            metadata={"scrapbook": {"name": key, "mime_prefix": GLUE_PREFIX}})
+    return text
