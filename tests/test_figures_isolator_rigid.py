@@ -22,8 +22,37 @@ def _khat(f):
     return (1 + R * wt) / (1 + wt)
 
 
+def _legend_covers(ax, lines, pad=4.0):
+    """Names of the lines with a drawn vertex inside the legend box of ``ax`` (grown by
+    ``pad`` pixels: a line running along the legend's frame is hidden too)."""
+    fig = ax.figure
+    fig.canvas.draw()
+    box = ax.get_legend().get_window_extent().padded(pad)
+    hit = []
+    for name, line in lines.items():
+        xy = np.column_stack([line.get_xdata(), line.get_ydata()]).astype(float)
+        xy = xy[np.all(np.isfinite(xy), axis=1) & (xy[:, 1] > 0)]
+        if xy.size == 0:
+            continue
+        d = ax.transData.transform(xy)
+        inside = ((d[:, 0] > box.x0) & (d[:, 0] < box.x1) & (d[:, 1] > box.y0)
+                  & (d[:, 1] < box.y1))
+        if np.any(inside):
+            hit.append(name)
+    return hit
 
 
+def _arrows(ax):
+    """(tail, head, double-headed?) of the straight FancyArrowPatch arrows of a schematic."""
+    from matplotlib.patches import FancyArrowPatch
+
+    out = []
+    for p in ax.patches:
+        if isinstance(p, FancyArrowPatch) and p._posA_posB is not None:
+            (x0, y0), (x1, y1) = p._posA_posB
+            double = type(p.get_arrowstyle()).__name__.endswith("AB")
+            out.append(((x0, y0), (x1, y1), double))
+    return out
 
 
 # -- chapter 1 ---------------------------------------------------------------------------
@@ -31,6 +60,56 @@ def test_fig2_is_the_schematic():
     fig = fi.fig2()
     assert fig.isoplat_lines == {}
     assert len(fig.axes) == 2
+
+
+def test_fig2_load_and_displacement_point_the_same_way():
+    """P1 and u1 are both positive in the sense that compresses the air (P1 = K u1)."""
+    fig = fi.fig2()
+    for ax in fig.axes:
+        single = [(t, h) for t, h, double in _arrows(ax) if not double]
+        assert len(single) == 2  # P1 and u1
+        dys = [h[1] - t[1] for t, h in single]
+        assert all(dy < 0 for dy in dys), dys  # both downward: into the chamber
+        texts = {t.get_text() for t in ax.texts}
+        assert {r"$P_1$", r"$u_1$"} <= texts
+
+
+def test_fig2_labels():
+    fig = fi.fig2()
+    a, b = fig.axes
+    ta = [t.get_text() for t in a.texts]
+    tb = [t.get_text() for t in b.texts]
+    # the orifice is labelled as a flow resistance in (a), C12 is the dashpot of (b)
+    assert any("orifice" in t and "R_o" in t for t in ta)
+    assert not any("C_{12}" in t for t in ta)
+    assert r"$C_{12}$" in tb and any("R_o A^2" in t for t in tb)
+
+
+def test_fig2_chamber_labels_clear_of_the_walls():
+    from matplotlib.patches import Rectangle
+
+    from isoplat import schematics
+
+    fig = fi.fig2()
+    fig.canvas.draw()
+    a = fig.axes[0]
+    walls = [p.get_window_extent() for p in a.patches
+             if isinstance(p, Rectangle) and p.get_facecolor()[:3] == pytest.approx(
+                 plotting_rgb(schematics.HOUSING_FILL))]
+    assert len(walls) >= 3
+    labels = [t for t in a.texts if "chamber" in t.get_text() or t.get_text() in
+              (r"$V_1$", r"$V_2$")]
+    assert len(labels) == 4
+    for t in labels:
+        box = t.get_window_extent()
+        for w in walls:
+            assert not box.overlaps(w), t.get_text()
+
+
+def plotting_rgb(color):
+    from matplotlib.colors import to_rgb
+
+    return to_rgb(color)
 
 
 def test_fig3_curves_are_the_library_and_the_closed_forms():
@@ -63,7 +142,8 @@ def test_fig3_physics():
     assert fo > math.sqrt(2) * F0 * 1.3  # not the undamped sqrt(2) f0
 
 
-def test_fig3_drawing():
+def test_fig3_isolator_drawing():
+    """The chapter-1 explorer's figure: a mass on one isolator."""
     c = fi.fig3_curves()
     fig = fi.fig3()
     assert_figure_contract(fig, c)
@@ -104,6 +184,22 @@ def test_dynamic_stiffness_drawing():
     assert fig.isoplat_lines["K_H"].get_linestyle() != "-"
 
 
+def test_dynamic_stiffness_legends_cover_no_curve():
+    fig = fi.dynamic_stiffness()
+    lines = fig.isoplat_lines
+    for ax in fig.axes:
+        mine = {k: v for k, v in lines.items() if v.axes is ax}
+        assert _legend_covers(ax, mine) == []
+
+
+def test_stiffness_approach():
+    iso = fi.paper_isolator()
+    for q in (0.5, 0.9, 0.99):
+        fq = fi.stiffness_approach(iso, q)
+        assert abs(_khat(fq)) == pytest.approx(q * R, rel=1e-12)
+    assert 15.0 < fi.stiffness_approach(iso, 0.9) < 25.0  # "approaches R above ~20 Hz"
+
+
 def test_load_dependence_curves():
     m = np.geomspace(50, 1000, 40)
     c = fi.load_dependence_curves(loads=m)
@@ -142,8 +238,47 @@ def test_load_dependence_drawing():
     fig = fi.load_dependence()
     assert_figure_contract(fig, c)
     for ax in fig.axes:
-        assert ax.get_xscale() == "log" and "kg" in ax.get_xlabel()
-    assert "Hz" in fig.axes[0].get_ylabel()
+        assert ax.get_xscale() == "log" and "(kg)" in ax.get_xlabel()
+        assert ax.get_yscale() == "linear"  # f0 from 0.9 to 1.5 Hz must be readable
+        assert ax.get_ylim()[0] == 0.0
+    assert "(Hz)" in fig.axes[0].get_ylabel() and "(s)" in fig.axes[1].get_ylabel()
+    fig.canvas.draw()
+    labels = [t.get_text() for t in fig.axes[0].get_yticklabels() if t.get_text()]
+    assert len(labels) >= 4  # several labelled ticks, not one
+
+
+def test_adiabatic_stiffness_is_eq1():
+    p0, A, V = 3.9e5, 0.01, 4.8e-3
+    assert fi.adiabatic_stiffness(p0, A, V) == pytest.approx(
+        ip.chamber_stiffness(p0, A, V), rel=1e-6)
+    # isothermal (gamma = 1) is softer by 1/gamma
+    assert fi.adiabatic_stiffness(p0, A, V, gamma=1.0) == pytest.approx(
+        ip.chamber_stiffness(p0, A, V) / GAMMA_AIR, rel=1e-6)
+
+
+def test_gas_model_is_eq2():
+    ch = fi.s2000_like_isolator()
+    s = fi.S2000_LIKE
+    f = np.geomspace(1e-3, 1e4, 300)
+    for load in (150.0, 300.0, 600.0):
+        p0 = ch.pressure(load)
+        k_gas = fi.gas_model_stiffness(f, p0, s["piston_area"], s["upper_volume"],
+                                       s["lower_volume"], s["orifice_resistance"])
+        np.testing.assert_allclose(k_gas, ch.chambers(load).stiffness(f), rtol=1e-10)
+    # a wrong orifice resistance is seen
+    k_bad = fi.gas_model_stiffness(f, p0, s["piston_area"], s["upper_volume"],
+                                   s["lower_volume"], 2 * s["orifice_resistance"])
+    assert np.max(np.abs(k_bad / ch.chambers(600.0).stiffness(f) - 1)) > 0.1
+
+
+def test_undamped_bounce_frequency_is_eq3():
+    for f0, m in ((1.0, 300.0), (1.7, 120.0)):
+        plat = ip.Platform(ip.Beam(mass=m, length=2.0, f1=200.0, loss_factor=0.01),
+                           ip.PneumaticIsolator(f0=f0, R=R, tau=TAU))
+        K_L = plat.isolator_parameters[0][0]
+        fb = fi.undamped_bounce_frequency(plat)
+        assert fb == pytest.approx(math.sqrt(2 * K_L / m) / (2 * math.pi), rel=1e-10)
+        assert fb == pytest.approx(f0, rel=1e-10)
 
 
 # -- chapter 2 ---------------------------------------------------------------------------
@@ -182,12 +317,76 @@ def test_fig6_drawing():
     assert_figure_contract(fig, c)
     assert len(fig.axes) == 3
     for ax in fig.axes:
-        assert_loglog_hz(ax)
+        assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    assert "Hz" in fig.axes[-1].get_xlabel()
     for name in ("0", "mid", "L"):
         sup, free = fig.isoplat_lines[f"supported_{name}"], fig.isoplat_lines[f"free_{name}"]
         assert sup.get_linewidth() == pytest.approx(plotting.LW_RIGID)  # thin: rigid body
         assert sup.get_linestyle() == "-"
         assert free.get_linestyle() == "--"
+
+
+def test_fig6_panels_are_stacked_and_legible():
+    fig = fr.fig6()
+    fig.canvas.draw()
+    boxes = [ax.get_window_extent() for ax in fig.axes]
+    for upper, lower in zip(boxes, boxes[1:]):
+        assert upper.y0 > lower.y1  # stacked, not side by side
+        assert upper.width == pytest.approx(lower.width, rel=1e-6)
+    assert boxes[0].height > 1.6 * fig.dpi  # each panel taller than 1.6 inch
+    # no tick label of one panel runs into another panel
+    for ax in fig.axes:
+        for other in fig.axes:
+            if other is ax:
+                continue
+            ob = other.get_window_extent()
+            for t in ax.get_xticklabels() + ax.get_yticklabels():
+                if t.get_visible() and t.get_text():
+                    assert not t.get_window_extent().overlaps(ob)
+
+
+def test_fig3_curves_are_the_rigid_platform():
+    plat = fr.paper_platform()
+    f = np.geomspace(0.1, 100, 333)
+    c = fr.fig3_curves(plat, f)
+    L = plat.beam.length
+    t = np.abs(plat.rigid().transmissibility(f, [0.0, L / 2, L]))
+    np.testing.assert_allclose(c["platform"][1], t[:, 0], rtol=1e-13)
+    np.testing.assert_allclose(t[:, 2], t[:, 0], rtol=1e-12)  # every point alike
+    kh = _khat(f)
+    np.testing.assert_allclose(c["platform"][1], np.abs(kh / (kh - (f / F0) ** 2)), rtol=1e-12)
+    np.testing.assert_allclose(c["low"][1], np.abs(1 / (1 - (f / F0) ** 2)), rtol=1e-12)
+    np.testing.assert_allclose(c["high"][1], np.abs(1 / (1 - (f / F0) ** 2 / R)), rtol=1e-12)
+    # the same curves as the single isolator of chapter 1 (a mass on one isolator)
+    ci = fi.fig3_curves(fi.paper_isolator(), f)
+    np.testing.assert_allclose(c["platform"][1], ci["isolator"][1], rtol=1e-12)
+    assert c["peak"][0][0] == pytest.approx(ci["peak"][0][0], rel=1e-6)
+    assert c["peak"][1][0] == pytest.approx(ci["peak"][1][0], rel=1e-10)
+    fo = c["onset"][0][0]
+    assert fo == pytest.approx(fi.onset_fixed_point(fi.paper_isolator()), rel=1e-10)
+    assert fo == pytest.approx(fr.platform_isolation_onset(plat), rel=1e-12)
+    assert fo > 1.3 * math.sqrt(2) * F0
+
+
+def test_fig3_platform_onset_other_isolator():
+    iso = ip.PneumaticIsolator(f0=1.5, R=4.0, tau=0.05)
+    plat = ip.Platform(ip.Beam(mass=200.0, length=3.0, f1=150.0, loss_factor=0.01), iso)
+    assert fr.platform_isolation_onset(plat) == pytest.approx(fi.onset_fixed_point(iso),
+                                                              rel=1e-10)
+
+
+def test_fig3_platform_drawing():
+    c = fr.fig3_curves()
+    fig = fr.fig3()
+    assert_figure_contract(fig, c)
+    assert_loglog_hz(fig.axes[0])
+    lines = fig.isoplat_lines
+    assert lines["platform"].get_linewidth() == pytest.approx(fi.LW_MAIN)
+    for key in ("low", "high"):  # the paper: "thin lines represent asymptotic behavior"
+        assert lines[key].get_linewidth() == pytest.approx(plotting.LW_REFERENCE)
+        assert lines[key].get_linestyle() != "-"
+    fresh = fr.fig3()
+    assert _legend_covers(fresh.axes[0], fresh.isoplat_lines) == []
 
 
 def test_eq10_derived_equals_solver_and_printed_is_wrong():
@@ -237,6 +436,19 @@ def test_isolation_modes():
     assert_loglog_hz(fig.axes[0])
 
 
+def test_isolation_modes_drawing():
+    fig = fr.isolation_modes()
+    for line in fig.isoplat_lines.values():  # all rigid platforms: all thin
+        assert line.get_linewidth() == pytest.approx(plotting.LW_RIGID)
+    assert _legend_covers(fig.axes[0], fig.isoplat_lines) == []
+    # in particular not the K_L antiresonance at sqrt(3/2) f0 (k u(0)/F = 0 there)
+    ax = fig.axes[0]
+    box = ax.get_legend().get_window_extent()
+    x_anti = ax.transData.transform((math.sqrt(1.5) * F0, 1e-2))[0]
+    assert not (box.x0 < x_anti < box.x1 and box.y0 < ax.transData.transform(
+        (1.0, 1.0))[1])
+
+
 def test_rigid_transmissibility_is_the_isolators():
     plat = fr.paper_platform()
     f = np.geomspace(0.05, 50, 200)
@@ -258,6 +470,20 @@ def test_coincidence_frequency():
     und = fr._undamped(plat, F0)
     fu = fr.coincidence_frequency(und.rigid(), x=0.0)
     assert fu == pytest.approx(F0 * math.sqrt(2.5 / 0.01), rel=0.05)
+
+
+def test_coincidence_frequency_on_magnitudes():
+    plat = fr.paper_platform()
+    fc = fr.coincidence_frequency(plat)
+    fm = fr.coincidence_frequency(plat, criterion="magnitude")
+    assert fm <= fc + 1e-9  # the magnitude criterion ignores the phase, so it is weaker
+    assert fm == pytest.approx(fc, rel=0.02)
+    # at the crossing the magnitudes differ by exactly the tolerance
+    c = plat.rigid().compliance(np.array([fm]), [0.0])[0, 0]
+    free = ip.free_body_compliance(plat.beam, np.array([fm]), [0.0], at=0.0)[0, 0]
+    assert abs(abs(c) / abs(free) - 1) == pytest.approx(0.01, rel=1e-6)
+    with pytest.raises(ValueError, match="criterion"):
+        fr.coincidence_frequency(plat, criterion="phase")
 
 
 def test_roots_table():

@@ -510,12 +510,12 @@ def _isolator_section(ax: Axes) -> None:
             )
         )
     _arrow(ax, (xo, yp - 0.45), (xo, yp + 0.45), color=KINEM, style="<|-|>", lw=1.0, scale=8)
-    _text(ax, xo + 0.13, yp - 0.36, "orifice $C_{12}$", ha="left", fontsize=FS_SMALL - 0.5)
-    # chamber labels
-    _text(ax, -0.42, yp + 0.62, r"$V_1$", fontsize=FS + 1)
-    _text(ax, -0.42, yp + 0.33, "compliance chamber", fontsize=FS_SMALL - 1.5)
-    _text(ax, -0.42, 0.86, r"$V_2$", fontsize=FS + 1)
-    _text(ax, -0.42, 0.57, "damping chamber", fontsize=FS_SMALL - 1.5)
+    # chamber labels (two lines each, clear of the walls and of the flow arrow)
+    xc = -0.38
+    _text(ax, xc, yp + 0.72, r"$V_1$", fontsize=FS + 1)
+    _text(ax, xc, yp + 0.36, "compliance\nchamber", fontsize=FS_SMALL - 1.5, linespacing=1.0)
+    _text(ax, xc, 0.98, r"$V_2$", fontsize=FS + 1)
+    _text(ax, xc, 0.62, "damping\nchamber", fontsize=FS_SMALL - 1.5, linespacing=1.0)
     # piston: a cup whose lower part hangs in the upper chamber
     pw = 1.56
     px0, px1 = -pw / 2, pw / 2
@@ -571,13 +571,16 @@ def _isolator_section(ax: Axes) -> None:
     _text(ax, lx, 2.45, "rolling\ndiaphragm", ha="left", fontsize=FS_SMALL)
     xf = 0.5 * (x1 - t + px1)  # middle of the right-hand fold
     _line(ax, [lx - 0.04, xf + 0.06], [2.45, 2.27], lw=0.7)
+    _text(ax, lx, 1.45, "orifice,\nresistance $R_o$", ha="left", fontsize=FS_SMALL,
+          linespacing=1.0)
+    _line(ax, [lx - 0.04, xo + gap / 2 + 0.04], [1.45, yp], lw=0.7)
     _text(ax, lx, 0.55, "housing", ha="left", fontsize=FS_SMALL)
     _line(ax, [lx - 0.04, x1 - 0.03], [0.55, 0.55], lw=0.7)
-    # load and displacement
+    # load and displacement, both positive in the sense that compresses the air: P1 = K u1
     yl = ptop + 0.36
     _arrow(ax, (-0.4, yl + 0.62), (-0.4, yl), color=EXCITE, lw=1.6)
     _text(ax, -0.52, yl + 0.36, r"$P_1$", color=EXCITE, ha="right")
-    _arrow(ax, (0.45, yl), (0.45, yl + 0.62), color=KINEM, lw=1.3)
+    _arrow(ax, (0.45, yl + 0.62), (0.45, yl + 0.04), color=KINEM, lw=1.3)
     _text(ax, 0.57, yl + 0.36, r"$u_1$", color=KINEM, ha="left")
 
 
@@ -585,10 +588,10 @@ def _isolator_model(ax: Axes) -> None:
     yb = 0.0
     ytop = 3.05
     ymid = 1.45
-    xl, xr = -0.55, 0.75  # series branch, diaphragm branch
+    xl, xr = -0.55, 1.0  # series branch, diaphragm branch
     _ground(ax, -1.35, 1.35, yb, spacing=0.13)
     # top plate (the load point)
-    _plate(ax, 0.1, ytop, 2.0)
+    _plate(ax, 0.22, ytop, 2.2)
     # diaphragm stiffness Kd in parallel with everything
     _spring(ax, xr, yb, ytop, width=0.26, coils=7, lead=0.35)
     _text(ax, xr + 0.24, 1.50, r"$K_d$", ha="left")
@@ -601,11 +604,13 @@ def _isolator_model(ax: Axes) -> None:
     _spring(ax, xl - 0.24, yb, ymid, width=0.2, coils=4, lead=0.16)
     _dashpot(ax, xl + 0.24, yb, ymid, width=0.2)
     _text(ax, xl - 0.44, 0.62, r"$K_2$", ha="right")
-    _text(ax, xl + 0.42, 0.62, r"$C_{12}$", ha="left")
-    # force and displacement at the top
+    # the orifice's equivalent dashpot
+    _text(ax, xl + 0.40, 0.80, r"$C_{12}$", ha="left")
+    _text(ax, xl + 0.40, 0.50, r"$= R_o A^2$", ha="left", fontsize=FS_SMALL - 0.5)
+    # force and displacement at the top, both positive downward (compressing): P1 = K u1
     _arrow(ax, (-0.35, ytop + 0.70), (-0.35, ytop + 0.06), color=EXCITE, lw=1.6)
     _text(ax, -0.47, ytop + 0.46, r"$P_1$", color=EXCITE, ha="right")
-    _arrow(ax, (0.55, ytop + 0.08), (0.55, ytop + 0.70), color=KINEM, lw=1.3)
+    _arrow(ax, (0.55, ytop + 0.70), (0.55, ytop + 0.08), color=KINEM, lw=1.3)
     _text(ax, 0.67, ytop + 0.46, r"$u_1$", color=KINEM, ha="left")
     _text(
         ax,
@@ -617,14 +622,16 @@ def _isolator_model(ax: Axes) -> None:
 
 
 def fig2_isolator() -> Figure:
-    """Fig. 2: the two-chamber pneumatic isolator.
+    r"""Fig. 2: the two-chamber pneumatic isolator.
 
     (a) Section of the isolator: the piston carrying the payload is sealed by a rolling
     diaphragm; the upper (compliance) chamber :math:`V_1` and the lower (damping) chamber
-    :math:`V_2` are joined by a laminar-flow orifice. (b) Its mechanical model (paper eq. 2):
-    the upper-chamber stiffness :math:`K_1` in series with the lower-chamber stiffness
-    :math:`K_2` in parallel with the orifice damping :math:`C_{12}`, and the diaphragm
-    stiffness :math:`K_d` in parallel with both.
+    :math:`V_2` are joined by a laminar-flow orifice of resistance :math:`R_o`. (b) Its
+    mechanical model (paper eq. 2): the upper-chamber stiffness :math:`K_1` in series with the
+    lower-chamber stiffness :math:`K_2` in parallel with the orifice's equivalent dashpot
+    :math:`C_{12} = R_o A^2`, and the diaphragm stiffness :math:`K_d` in parallel with both.
+    The load :math:`P_1` and the displacement :math:`u_1` are drawn in the same direction:
+    both are positive in the sense that compresses the air, so that :math:`P_1 = K(\omega)u_1`.
 
     Returns
     -------

@@ -8,8 +8,10 @@ function                            figure
                                     :math:`K_H` asymptotes, and the loss factor
 :func:`load_dependence`             book: bounce frequency against load, chamber isolator vs
                                     steel spring; the time constant against load
-:func:`fig3`                        Fig. 3, transmissibility of a rigid mass on the isolator,
-                                    with the undamped asymptotes on :math:`K_L` and :math:`K_H`
+:func:`fig3`                        transmissibility of a rigid mass on the isolator, with the
+                                    undamped asymptotes on :math:`K_L` and :math:`K_H` (the
+                                    live explorer of chapter 1; the book's Fig. 3 is drawn from
+                                    the rigid platform by :func:`isoplat.figures.rigid.fig3`)
 =================================  ===========================================================
 
 Each drawing function has a ``*_curves`` twin that computes the plotted data only (see
@@ -18,7 +20,13 @@ Each drawing function has a ``*_curves`` twin that computes the plotted data onl
 Line styles of this chapter: there is no flexible beam here, so the paper's thick/thin
 convention does not apply. The model curve (the isolator of eq. 4) is a solid coloured line of
 width :data:`LW_MAIN`; asymptotes and reference cases are thin dashed lines
-(:func:`isoplat.plotting.plot_reference`).
+(:func:`isoplat.plotting.plot_reference`), as in the paper's Fig. 3 ("thin lines represent
+asymptotic behavior").
+
+Independent cross-checks for the checks table: :func:`adiabatic_stiffness` (eq. 1 by
+differentiating the adiabatic law), :func:`gas_model_stiffness` (eq. 2 from the gas equations
+of the two chambers and the orifice), :func:`undamped_bounce_frequency` (eq. 3 as a root of the
+rigid platform's response), :func:`onset_fixed_point` and :func:`peak_from_chamber_model`.
 """
 
 from __future__ import annotations
@@ -42,6 +50,7 @@ __all__ = [
     "fig2",
     "fig3_curves",
     "fig3",
+    "draw_transmissibility",
     "dynamic_stiffness_curves",
     "dynamic_stiffness",
     "load_dependence_curves",
@@ -50,6 +59,10 @@ __all__ = [
     "steel_spring_frequency",
     "onset_fixed_point",
     "peak_from_chamber_model",
+    "adiabatic_stiffness",
+    "gas_model_stiffness",
+    "undamped_bounce_frequency",
+    "stiffness_approach",
 ]
 
 #: Width of the model curve in this chapter (between the thin and the thick line of the book).
@@ -149,7 +162,8 @@ def dynamic_stiffness(iso=None, f=None):
             a, *c["K_L"], color=plotting.COLORS[2], label=r"$K_L/K_L = 1$ (chambers as one)"
         ),
     }
-    plotting.loglog_axes(a, ylim=(0.5, 3 * iso.R), ylabel=r"$|K(\omega)|\,/\,K_L$")
+    # the K_H line spans the whole axis: leave room above it for the legend
+    plotting.loglog_axes(a, ylim=(0.5, 20 * iso.R), ylabel=r"$|K(\omega)|\,/\,K_L$")
     plotting.legend(a, loc="upper left", fontsize=8.0)
     plotting.panel_label(a, "(a)", loc="lower right")
     lines["loss_factor"] = plotting.plot_rigid(
@@ -202,6 +216,23 @@ def load_dependence_curves(chamber=None, loads=None, typical_load=TYPICAL_LOAD, 
     }
 
 
+def _load_axes(ax, ylabel, ylim):
+    """Load axis (log, plain-number ticks in kg) against a linear y axis."""
+    from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
+
+    ax.set_xscale("log")
+    lo, hi = ax.get_xlim()
+    ticks = [t for t in (20, 50, 100, 200, 500, 1000, 2000, 5000) if lo <= t <= hi]
+    ax.xaxis.set_major_locator(FixedLocator(ticks))
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_ylim(*ylim)
+    ax.grid(True, which="major", color="0.80", linewidth=0.6)
+    ax.set_axisbelow(True)
+    ax.set_xlabel("Load per isolator (kg)")
+    ax.set_ylabel(ylabel)
+
+
 def load_dependence(chamber=None, loads=None, typical_load=TYPICAL_LOAD, paper=None,
                     load_range=LOAD_RANGE):
     """Book figure: (a) bounce frequency vs load; (b) time constant tau vs load."""
@@ -224,16 +255,16 @@ def load_dependence(chamber=None, loads=None, typical_load=TYPICAL_LOAD, paper=N
     }
     (lines["typical"],) = a.plot(*c["typical"], "o", color="0.1", ms=4.5, zorder=5,
                                  label="design load")
-    plotting.loglog_axes(a, xlabel="Load per isolator, kg", ylabel=r"bounce frequency $f_0$, Hz",
-                         ylim=(0.4, 3.0))
+    _load_axes(a, ylabel=r"bounce frequency $f_0$ (Hz)",
+               ylim=(0.0, 1.1 * max(np.max(c["steel"][1]), np.max(c["chamber"][1]))))
     plotting.legend(a, loc="upper right", fontsize=8.0)
     plotting.panel_label(a, "(a)", loc="lower left")
     lines["tau"] = plotting.plot_rigid(b, *c["tau"], color=col, lw=LW_MAIN,
                                        label=r"chamber isolator, $\tau = C_{12}/(K_1+K_2)$")
     lines["tau_paper"] = plotting.plot_reference(b, *c["tau_paper"], color=plotting.COLORS[2],
                                                  ls=":", label=r"paper, $\tau$ = 0.02 s")
-    plotting.loglog_axes(b, xlabel="Load per isolator, kg", ylabel=r"time constant $\tau$, s",
-                         ylim=(3e-3, 0.2))
+    _load_axes(b, ylabel=r"time constant $\tau$ (s)",
+               ylim=(0.0, 1.25 * max(np.max(c["tau"][1]), np.max(c["tau_paper"][1]))))
     plotting.legend(b, loc="upper right", fontsize=8.0)
     plotting.panel_label(b, "(b)", loc="lower left")
     return _lines(fig, lines)
@@ -269,34 +300,55 @@ def fig3_curves(iso=None, f=None):
         }
 
 
-def fig3(iso=None, f=None):
-    """Fig. 3: transmissibility of the isolator, with the thin undamped asymptotes."""
-    iso = paper_isolator() if iso is None else iso
-    c = fig3_curves(iso, f)
-    fig, ax = plotting.new_figure(height=3.6)
+def draw_transmissibility(curves, main_key, main_label, R, f0, ax=None):
+    """Draw the curves of Fig. 3 (``main_key`` plus ``"low"``, ``"high"``, ``"peak"``,
+    ``"onset"``) with the paper's line styles: the model solid, the asymptotes thin and dashed.
+
+    Shared by :func:`fig3` (a mass on one isolator) and :func:`isoplat.figures.rigid.fig3`
+    (the rigid platform of eq. 5), so that both look the same. Returns ``(fig, lines)``.
+    """
+    if ax is None:
+        fig, ax = plotting.new_figure(height=3.6)
+    else:
+        fig = ax.figure
     lines = {
-        "isolator": plotting.plot_rigid(
-            ax, *c["isolator"], color=plotting.COLORS[0], lw=LW_MAIN,
-            label=rf"isolator, eq. (4): $R$ = {iso.R:g}, $\tau$ = {iso.tau:g} s",
+        main_key: plotting.plot_rigid(
+            ax, *curves[main_key], color=plotting.COLORS[0], lw=LW_MAIN, label=main_label,
         ),
         "low": plotting.plot_reference(
-            ax, *c["low"], color=plotting.COLORS[2],
-            label=rf"undamped on $K_L$ (chambers as one), $f_0$ = {iso.f0:g} Hz",
+            ax, *curves["low"], color=plotting.COLORS[2],
+            label=rf"undamped on $K_L$ (chambers as one), $f_0$ = {f0:g} Hz",
         ),
         "high": plotting.plot_reference(
-            ax, *c["high"], color=plotting.COLORS[1], ls="-.",
+            ax, *curves["high"], color=plotting.COLORS[1], ls="-.",
             label=rf"undamped on $K_H$ (upper chamber), $\sqrt{{R}}\,f_0$ = "
-            rf"{iso.f0 * math.sqrt(iso.R):g} Hz",
+            rf"{f0 * math.sqrt(R):g} Hz",
         ),
     }
-    (lines["peak"],) = ax.plot(*c["peak"], "o", color="0.1", ms=4.5, zorder=5,
+    (lines["peak"],) = ax.plot(*curves["peak"], "o", color="0.1", ms=4.5, zorder=5,
                                label="peak (shallow)")
-    (lines["onset"],) = ax.plot(*c["onset"], "s", mfc="white", mec="0.1", ms=5, zorder=5,
+    (lines["onset"],) = ax.plot(*curves["onset"], "s", mfc="white", mec="0.1", ms=5, zorder=5,
                                 label=r"isolation onset, $|u/u_0| = 1$")
     ax.axhline(1.0, color="0.6", lw=0.6, zorder=1)
-    plotting.loglog_axes(ax, xlim=(c["isolator"][0][0], c["isolator"][0][-1]), ylim=(1e-4, 30.0),
+    f = curves[main_key][0]
+    plotting.loglog_axes(ax, xlim=(f[0], f[-1]), ylim=(1e-4, 30.0),
                          ylabel=r"transmissibility $|u/u_0|$")
     plotting.legend(ax, loc="lower left", fontsize=8.0)
+    return fig, lines
+
+
+def fig3(iso=None, f=None):
+    """Transmissibility of a mass on the isolator, with the thin undamped asymptotes.
+
+    The same curves as the paper's Fig. 3 (a rigid mass on one isolator moves like the rigid
+    platform on two); the book draws Fig. 3 from the platform with
+    :func:`isoplat.figures.rigid.fig3`. This version is the live explorer's figure.
+    """
+    iso = paper_isolator() if iso is None else iso
+    c = fig3_curves(iso, f)
+    fig, lines = draw_transmissibility(
+        c, "isolator", rf"isolator, eq. (4): $R$ = {iso.R:g}, $\tau$ = {iso.tau:g} s",
+        iso.R, iso.f0)
     return _lines(fig, lines)
 
 
@@ -334,3 +386,91 @@ def peak_from_chamber_model(iso=None, load=1.0, f_lo=None, f_hi=None, n=200_001)
     t = np.abs(K / (K - load * (2 * np.pi * f) ** 2))
     i = int(np.argmax(t))
     return float(f[i]), float(t[i])
+
+
+def adiabatic_stiffness(pressure, area, volume, gamma=None, du=1e-7):
+    r"""Stiffness of one air chamber from the adiabatic law itself, N/m (an eq. 1 check).
+
+    Pushing the piston in by :math:`u` leaves the volume :math:`V - Au`; with
+    :math:`pV^\gamma` constant the force on the piston is
+    :math:`A\,p_0\,[(V/(V - Au))^\gamma - 1]`. Its slope at :math:`u = 0` by a central
+    difference (step ``du``, m), without the linearisation that gives eq. (1).
+    """
+    from isoplat.isolator import GAMMA_AIR
+
+    g = GAMMA_AIR if gamma is None else float(gamma)
+
+    def force(u):
+        return area * pressure * ((volume / (volume - area * u)) ** g - 1.0)
+
+    return (force(du) - force(-du)) / (2.0 * du)
+
+
+def gas_model_stiffness(f, pressure, area, upper_volume, lower_volume, orifice_resistance,
+                        gamma=None, diaphragm_stiffness=0.0):
+    r"""Dynamic stiffness :math:`P_1/u_1` from the gas equations of Fig. 2(a), N/m (eq. 2 check).
+
+    Unknowns per frequency: the flowed volume :math:`Ay` and the pressure rises
+    :math:`\delta p_1, \delta p_2` of the chambers, from the linearised adiabatic law of each
+    chamber and laminar flow :math:`i\omega A y = (\delta p_1 - \delta p_2)/R_o`, solved as a
+    3x3 linear system; then :math:`P_1 = A\,\delta p_1 + K_d u_1` with :math:`u_1 = 1`. No
+    :math:`K_1`, :math:`K_2` or :math:`C_{12}` is formed, so it checks the mechanical model.
+    """
+    from isoplat.isolator import GAMMA_AIR
+
+    g = GAMMA_AIR if gamma is None else float(gamma)
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    A, p0, V1, V2, Ro = area, pressure, upper_volume, lower_volume, orifice_resistance
+    out = np.empty(f.size, dtype=complex)
+    for i, fi in enumerate(f):
+        w = 2 * math.pi * fi
+        # unknowns (dp1, dp2, y); u1 = 1
+        M = np.array([
+            [1.0, 0.0, g * p0 * A / V1],        # dp1 = g p0 A (u1 - y) / V1
+            [0.0, 1.0, -g * p0 * A / V2],       # dp2 = g p0 A y / V2
+            [1.0, -1.0, -1j * w * A * Ro],      # dp1 - dp2 = Ro A i w y
+        ], dtype=complex)
+        rhs = np.array([g * p0 * A / V1, 0.0, 0.0], dtype=complex)
+        dp1 = np.linalg.solve(M, rhs)[0]
+        out[i] = A * dp1 + diaphragm_stiffness
+    return out
+
+
+def undamped_bounce_frequency(plat):
+    r"""Bounce frequency of ``plat`` on undamped springs :math:`K_L`, Hz (an eq. 3 check).
+
+    The platform's own isolators with :math:`\tau = 0` (so :math:`K = K_L`), made rigid; the
+    root of the real reciprocal :math:`1/\mathrm{Re}(u/F)` of its compliance at the centre
+    of gravity for a force there (pure bounce), bracketed on a log grid. It uses the
+    platform solver, not the closed form :math:`\sqrt{2K_L/m}/2\pi` of eq. (3).
+    """
+    from scipy.optimize import brentq
+
+    iso = plat.isolator
+    und = ip.Platform(plat.beam, ip.PneumaticIsolator(f0=iso.f0, R=iso.R, tau=0.0),
+                      isolator_positions=plat.isolator_positions).rigid()
+    xc = plat.beam.length / 2
+
+    def recip(fr):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            c = und.compliance(np.array([fr]), [xc], at=xc)[0, 0].real
+        return float(1.0 / c) if np.isfinite(c) else 0.0  # infinite exactly at the root
+
+    grid = np.geomspace(iso.f0 / 10, iso.f0 * 10, 200)
+    vals = np.array([recip(g) for g in grid])
+    i = int(np.nonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0][0])
+    if vals[i] == 0.0:
+        return float(grid[i])
+    return float(brentq(recip, grid[i], grid[i + 1], xtol=1e-14, rtol=1e-14))
+
+
+def stiffness_approach(iso=None, fraction=0.9):
+    r"""Frequency where :math:`|K(\omega)|/K_L` reaches ``fraction`` of R, Hz.
+
+    From :math:`|\hat K|^2 = (1 + R^2x^2)/(1 + x^2)`, :math:`x = \omega\tau`, solved for x
+    in closed form: :math:`x^2 = (q^2 - 1)/(R^2 - q^2)` with :math:`q = \mathrm{fraction}\cdot R`.
+    """
+    iso = paper_isolator() if iso is None else iso
+    q = fraction * iso.R
+    x = math.sqrt((q * q - 1.0) / (iso.R ** 2 - q * q))
+    return x / (2 * math.pi * iso.tau)

@@ -3,6 +3,8 @@ r"""Chapter 2 figures: the isolated platform as a rigid body (paper section B, e
 =================================  ===========================================================
 function                            figure
 =================================  ===========================================================
+:func:`fig3`                        Fig. 3, transmissibility of the rigid platform (eq. 5),
+                                    with the undamped asymptotes on :math:`K_L` and :math:`K_H`
 :func:`fig4`                        Fig. 4, rigid-body motion of the beam (schematic)
 :func:`fig5`                        Fig. 5, edge force reduced to the CG (schematic)
 :func:`fig6`                        Fig. 6, dynamic compliance of the supported rigid beam
@@ -35,6 +37,9 @@ __all__ = [
     "PAPER_MASS",
     "PAPER_LENGTH",
     "paper_platform",
+    "fig3_curves",
+    "fig3",
+    "platform_isolation_onset",
     "fig4",
     "fig5",
     "fig6_curves",
@@ -71,6 +76,78 @@ def _grid(plat, f, f_min=0.1, f_max=1000.0, n=1200):
     if f is not None:
         return np.asarray(f, dtype=float)
     return studies.frequency_grid(plat.rigid(), f_min, f_max, n)
+
+
+# ----------------------------------------------------------------------------------------
+# Fig. 3 - transmissibility of the rigid platform, eq. (5)
+# ----------------------------------------------------------------------------------------
+def _undamped_transmissibility(plat, f0, f):
+    with np.errstate(divide="ignore", invalid="ignore"):  # undamped: infinite at resonance
+        return np.abs(_undamped(plat, f0).transmissibility(f, [0.0])[:, 0])
+
+
+def platform_isolation_onset(plat=None, f_max=None):
+    r"""Lowest frequency above the bounce frequency where :math:`|u/u_0| = 1` for the rigid
+    platform (``plat.rigid().transmissibility`` at x = 0), Hz.
+
+    Bracketed on a log grid from :math:`1.001 f_0` to ``f_max`` (default :math:`100 f_0`),
+    refined with Brent's method.
+    """
+    plat = paper_platform() if plat is None else plat
+    f0 = _eq10_kwargs(plat)["f0"]
+    rig = plat.rigid()
+
+    def g(fr):
+        return float(np.abs(rig.transmissibility(np.array([fr]), [0.0])[0, 0]) - 1.0)
+
+    grid = np.geomspace(1.001 * f0, 100.0 * f0 if f_max is None else f_max, 400)
+    vals = np.abs(rig.transmissibility(grid, [0.0])[:, 0]) - 1.0
+    i = int(np.nonzero((vals[:-1] > 0) & (vals[1:] <= 0))[0][0])
+    return float(brentq(g, grid[i], grid[i + 1], xtol=1e-14, rtol=1e-14))
+
+
+def fig3_curves(plat=None, f=None):
+    r"""Curves of Fig. 3: the transmissibility :math:`|u/u_0|` of the rigid platform, eq. (5).
+
+    Keys: ``"platform"`` the rigid platform on its isolators (``plat.rigid().transmissibility``
+    at x = 0; every point of the rigid beam moves alike); ``"low"`` the same platform on
+    undamped springs :math:`K_L` (resonance at :math:`f_0`: both chambers act as one);
+    ``"high"`` on undamped springs :math:`K_H = RK_L` (resonance at :math:`\sqrt R f_0`: the
+    upper chamber alone); ``"peak"`` the maximum of ``"platform"``
+    (:func:`isoplat.studies.resonance_peak`) and ``"onset"`` where it crosses 1
+    (:func:`platform_isolation_onset`), one point each.
+    """
+    plat = paper_platform() if plat is None else plat
+    f = np.geomspace(0.1, 100.0, 1400) if f is None else np.asarray(f, dtype=float)
+    f0 = _eq10_kwargs(plat)["f0"]
+    R = plat.isolator.R
+    rig = plat.rigid()
+
+    def T(fr):
+        return np.abs(rig.transmissibility(np.atleast_1d(fr), [0.0])[:, 0])
+
+    fp, tp = studies.resonance_peak(T, f0 / 20, f0 * math.sqrt(2))
+    return {
+        "platform": (f, T(f)),
+        "low": (f, _undamped_transmissibility(plat, f0, f)),
+        "high": (f, _undamped_transmissibility(plat, f0 * math.sqrt(R), f)),
+        "peak": (np.array([fp]), np.array([tp])),
+        "onset": (np.array([platform_isolation_onset(plat)]), np.array([1.0])),
+    }
+
+
+def fig3(plat=None, f=None):
+    """Fig. 3: transmissibility of the rigid platform (solid), the undamped asymptotes on K_L
+    and K_H (thin dashed), the shallow peak and the isolation onset."""
+    from isoplat.figures.isolator import draw_transmissibility
+
+    plat = paper_platform() if plat is None else plat
+    c = fig3_curves(plat, f)
+    iso = plat.isolator
+    fig, lines = draw_transmissibility(
+        c, "platform", rf"rigid platform, eqs (4)-(5): $R$ = {iso.R:g}, $\tau$ = {iso.tau:g} s",
+        iso.R, _eq10_kwargs(plat)["f0"])
+    return _lines(fig, lines)
 
 
 # ----------------------------------------------------------------------------------------
@@ -115,10 +192,14 @@ def fig6_curves(plat=None, f=None):
 
 
 def fig6(plat=None, f=None):
-    """Fig. 6: compliance of the supported rigid beam (thin) and the free rigid body (dashed)."""
+    """Fig. 6: compliance of the supported rigid beam (thin) and the free rigid body (dashed).
+
+    Three panels stacked (x = 0, L/2, L) on a shared frequency axis.
+    """
     c = fig6_curves(plat, f)
-    fig, axes = plotting.new_figure(1, 3, height=3.3, sharey=True)
-    titles = {"0": r"(a) $x = 0$ (drive point)", "mid": r"(b) $x = L/2$", "L": r"(c) $x = L$"}
+    fig, axes = plotting.new_figure(3, 1, height=7.2, sharex=True)
+    titles = {"0": r"(a) $x = 0$ (drive point)", "mid": r"(b) $x = L/2$ (centre of gravity)",
+              "L": r"(c) $x = L$ (far end)"}
     lines = {}
     for ax, (name, _) in zip(axes, _POSITIONS):
         lines[f"supported_{name}"] = plotting.plot_rigid(
@@ -129,9 +210,11 @@ def fig6(plat=None, f=None):
         )
         f_all = c[f"supported_{name}"][0]
         plotting.loglog_axes(ax, xlim=(f_all[0], f_all[-1]), ylim=(1e-6, 1e2),
-                             title=titles[name])
-    axes[0].set_ylabel(r"$k\,|u(x)/F|$ (referred to $1/k$)")
-    plotting.legend(axes[0], loc="lower left", fontsize=7.5)
+                             ylabel=r"$k\,|u(x)/F|$")
+        plotting.panel_label(ax, titles[name], loc="upper right")
+    for ax in axes[:-1]:
+        ax.set_xlabel("")
+    plotting.legend(axes[0], loc="lower left", fontsize=8.0)
     return _lines(fig, lines)
 
 
@@ -242,29 +325,34 @@ def isolation_modes_curves(plat=None, f=None, x=0.0):
 
 
 def isolation_modes(plat=None, f=None, x=0.0):
-    """Book figure: drive-point compliance, paper isolators vs undamped K_L and K_H springs."""
+    """Book figure: drive-point compliance, paper isolators vs undamped K_L and K_H springs.
+
+    Every curve is the rigid platform, so all are thin (:data:`isoplat.plotting.LW_RIGID`):
+    the paper's isolators solid, the undamped springs dashed and dash-dotted.
+    """
     plat = paper_platform() if plat is None else plat
     c = isolation_modes_curves(plat, f, x)
     R = plat.isolator.R
     fig, ax = plotting.new_figure(height=3.4)
     lines = {
         "paper": plotting.plot_rigid(
-            ax, *c["paper"], color=plotting.COLORS[0], lw=1.7,
-            label=rf"isolators of eq. (4), $R$ = {R:g}, $\tau$ = {plat.isolator.tau:g} s",
+            ax, *c["paper"], color=plotting.COLORS[0],
+            label=rf"eq. (4): $R$ = {R:g}, $\tau$ = {plat.isolator.tau:g} s",
         ),
         "undamped_low": plotting.plot_reference(
             ax, *c["undamped_low"], color=plotting.COLORS[2],
-            label=r"undamped $K_L$: $f_0$, $\sqrt{3}f_0$",
+            label=r"undamped $K_L$",
         ),
         "undamped_high": plotting.plot_reference(
             ax, *c["undamped_high"], color=plotting.COLORS[1], ls="-.",
-            label=r"undamped $K_H = RK_L$: $\sqrt{R}f_0$, $\sqrt{3R}f_0$",
+            label=r"undamped $K_H = RK_L$",
         ),
     }
     f_all = c["paper"][0]
     plotting.loglog_axes(ax, xlim=(f_all[0], f_all[-1]), ylim=(1e-3, 1e2),
                          ylabel=r"$k\,|u(0)/F|$ ($k = K_L$)")
-    plotting.legend(ax, loc="lower left", fontsize=8.0)
+    # upper right is empty (the curves fall as 1/f^2 there); the antiresonance dips are below
+    plotting.legend(ax, loc="upper right", fontsize=8.0)
     return _lines(fig, lines)
 
 
@@ -272,13 +360,17 @@ def isolation_modes(plat=None, f=None, x=0.0):
 # Numbers for the text and the checks table
 # ----------------------------------------------------------------------------------------
 def coincidence_frequency(plat=None, x=0.0, tolerance=0.01, f_min=0.1, f_max=1e4, n=4000,
-                          compliance=None):
+                          compliance=None, criterion="complex"):
     r"""Frequency above which the supported compliance stays within ``tolerance`` of the free
     rigid-body line at ``x``, Hz: the highest root of :math:`|u/u_{free} - 1| = \mathrm{tol}`.
 
     ``compliance(f)`` (vectorised, complex, m/N at ``x``) defaults to the 2x2 solver
     ``plat.rigid().compliance``; pass another (e.g. the derived eq. 10) to cross-check.
+    ``criterion="complex"`` compares the complex ratio (amplitude and phase);
+    ``"magnitude"`` compares magnitudes only, :math:`||u|/|u_{free}| - 1|`.
     """
+    if criterion not in ("complex", "magnitude"):
+        raise ValueError(f"criterion must be 'complex' or 'magnitude', got {criterion!r}")
     plat = paper_platform() if plat is None else plat
     if compliance is None:
         def compliance(fr):
@@ -287,7 +379,10 @@ def coincidence_frequency(plat=None, x=0.0, tolerance=0.01, f_min=0.1, f_max=1e4
     def dev(fr):
         fr = np.atleast_1d(np.asarray(fr, dtype=float))
         free = ip.free_body_compliance(plat.beam, fr, [x], at=0.0)[:, 0]
-        return np.abs(compliance(fr) / free - 1.0) - tolerance
+        ratio = compliance(fr) / free
+        if criterion == "magnitude":
+            ratio = np.abs(ratio)
+        return np.abs(ratio - 1.0) - tolerance
 
     grid = np.geomspace(f_min, f_max, n)
     d = dev(grid)
@@ -333,9 +428,9 @@ def roots_table(plat=None):
 def cubic_isolation_roots(f_nominal, R, tau):
     r"""Roots of one isolation mode from the real cubic, complex Hz (Im > 0 decays).
 
-    A mode of undamped frequency :math:`\Omega_j/2\pi` on :math:`K_L` obeys
-    :math:`\hat K(\omega) = \omega^2/\Omega_j^2`; with :math:`\omega = i s` this is the real cubic
-    :math:`\tau s^3 - s^2 + R\tau\Omega_j^2 s - \Omega_j^2 = 0`. Independent of the library's
+    A mode of undamped circular frequency :math:`\omega_j` on :math:`K_L` obeys
+    :math:`\hat K(\omega) = \omega^2/\omega_j^2`; with :math:`\omega = i s` this is the real cubic
+    :math:`\tau s^3 - s^2 + R\tau\omega_j^2 s - \omega_j^2 = 0`. Independent of the library's
     refinement on the characteristic determinant. Sorted by (real part, imaginary part).
     """
     w2 = (2 * math.pi * f_nominal) ** 2
