@@ -183,3 +183,75 @@ def test_voila_app_slider_changes_the_plot(browser, voila_app):
     assert not log.foreign(), log.foreign()
     assert not [b for b in log.bad if b[0] != 404 or "favicon" not in b[1]], log.bad
     page.close()
+
+
+@pytest.fixture(scope="module")
+def jupyterlab():
+    """JupyterLab as tools/lab.sh starts it (same offline flags), on a free port."""
+    port = _free_port()
+    token = "isoplat-test"
+    lab_sh = (ROOT / "tools" / "lab.sh").read_text()
+    flags = [line.strip().rstrip("\\").strip().replace("${ROOT}", str(ROOT)).replace('"', "")
+             for line in lab_sh.splitlines() if line.strip().startswith("--LabApp.")]
+    assert len(flags) == 4, flags  # the flags that keep JupyterLab off the web
+    jupyter = Path(sys.executable).with_name("jupyter")
+    proc = subprocess.Popen(
+        [str(jupyter), "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+         f"--ServerApp.root_dir={ROOT}", f"--IdentityProvider.token={token}",
+         "--LabApp.expose_app_in_browser=True", *flags,
+         *(["--allow-root"] if os.geteuid() == 0 else [])],
+        cwd=ROOT, env=dict(os.environ), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    base = f"http://127.0.0.1:{port}"
+    deadline = time.time() + 90
+    while time.time() < deadline and proc.poll() is None:
+        try:
+            urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=2)
+            break
+        except OSError:
+            time.sleep(0.5)
+    else:
+        proc.kill()
+        pytest.fail("JupyterLab did not start:\n" + proc.stdout.read().decode(errors="replace"))
+    yield base, token
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def test_chapter_notebook_runs_live_in_jupyterlab(browser, jupyterlab):
+    """A reader opens chapter 1 in JupyterLab, runs it, and moves the explorer's slider."""
+    base, token = jupyterlab
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page = browser.new_page(viewport={"width": 1280, "height": 1000})
+    log = PageLog(page)
+    page.goto(f"{base}/lab/tree/book/01-isolator.ipynb?token={token}",
+              wait_until="networkidle", timeout=120_000)
+    page.wait_for_function(
+        "() => window.jupyterapp && window.jupyterapp.shell.currentWidget "
+        "&& window.jupyterapp.shell.currentWidget.sessionContext "
+        "&& window.jupyterapp.shell.currentWidget.sessionContext.session "
+        "&& window.jupyterapp.shell.currentWidget.sessionContext.session.kernel",
+        timeout=120_000)
+    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    image = page.locator(".jp-OutputArea .widget-image").first
+    image.wait_for(state="attached", timeout=180_000)
+    image.scroll_into_view_if_needed()
+    before = image.get_attribute("src")
+    slider = page.locator(".jp-OutputArea .widget-slider .noUi-handle, "
+                          ".jp-OutputArea .widget-slider .ui-slider-handle").first
+    slider.focus()
+    for _ in range(10):
+        page.keyboard.press("ArrowRight")
+    page.wait_for_function(
+        "(b) => { const i = document.querySelector('.jp-OutputArea .widget-image');"
+        " return i && i.src !== b; }", arg=before, timeout=60_000)
+    page.screenshot(path=str(SHOTS / "jupyterlab-ch1.png"))
+    # the settings override keeps the news and update notifications from asking to go online
+    assert page.get_by_text("Jupyter news").count() == 0
+    errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
+                          " .jp-RenderedText:has-text('Error')")
+    assert errors.count() == 0
+    assert not log.foreign(), log.foreign()
+    page.close()

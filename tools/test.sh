@@ -17,7 +17,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION=1
 
 # shellcheck source=tools/_venv.sh
 source "${ROOT}/tools/_venv.sh"
-ensure_venv "book,test,browser"
+ensure_venv "book,test,browser,live"
 
 echo "==> ruff"
 "${VENV}/bin/ruff" check src tests benchmarks tools
