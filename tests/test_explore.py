@@ -108,8 +108,9 @@ def test_widget_view_and_static_fallback():
     ex = explore.rigid_explorer(n=100)
     bundle = ex._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
-    assert bundle["image/png"]  # what the static HTML book shows
-    assert "kernel" in bundle["text/plain"]
+    # what a page without a kernel shows: one line (the chapter draws the figure itself)
+    assert "image/png" not in bundle
+    assert "kernel" in bundle["text/plain"] and ex.title in bundle["text/markdown"]
     before = ex._image.value
     ex.set(f0=2.0)
     assert ex._image.value != before  # the live image is redrawn from the new data

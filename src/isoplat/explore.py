@@ -10,8 +10,8 @@ ipywidgets is imported only when a widget is actually shown: the explorers' comp
 the rest of isoplat) works without it, which is also how the tests drive them
 (:meth:`Explorer.set`).
 
-In the static HTML book there is no kernel: the explorer then displays its base-case figure
-and one line saying so (see :data:`STATIC_NOTE`).
+In the static HTML book there is no kernel: the explorer then shows one line naming itself
+and how to run it (see :data:`STATIC_NOTE`); its starting figure is the chapter's own.
 """
 
 from __future__ import annotations
@@ -40,10 +40,11 @@ __all__ = [
     "damper_explorer",
 ]
 
-#: What a reader of the static HTML book sees above an explorer's figure.
+#: What a reader of the static HTML book sees in place of an explorer.
 STATIC_NOTE = (
-    "Live explorer: move the sliders in a running notebook or in the Voilà app; without a "
-    "kernel, as in the HTML book, it shows the paper's base case."
+    "Live explorer (needs a running kernel: bash tools/lab.sh for the notebooks, "
+    "bash tools/explorer.sh for the app); it starts from the paper's base case, the figure "
+    "above."
 )
 
 @dataclass(frozen=True)
@@ -276,26 +277,31 @@ class Explorer:
 
         return handler
 
-    def _ipython_display_(self):
-        from IPython.display import Markdown, display
+    def static_note(self):
+        """What a page without a kernel shows in place of the widget (Markdown)."""
+        what = f" *{self.title}*." if self.title else ""
+        return f"*{STATIC_NOTE}*{what}"
 
-        display(Markdown(f"*{STATIC_NOTE}*"))
+    def _ipython_display_(self):
+        from IPython.display import display
+
         display(self._repr_mimebundle_(), raw=True)
 
     def _repr_mimebundle_(self, include=None, exclude=None):
-        # Live Jupyter shows the widget; a static renderer (the HTML book, which does not
-        # render widget views) falls back to the base-case PNG and the one-line note.
-        raw = self.static_png()
-        png = base64.b64encode(raw).decode("ascii")
-        bundle = {"image/png": png, "text/plain": STATIC_NOTE}
+        # Live Jupyter shows the widget. A page without a kernel (the HTML book, which does
+        # not render widget views, or a saved notebook) shows one line of text instead: the
+        # figure the explorer starts from is already on the page, drawn by the chapter.
+        # Without ipywidgets there is no widget to show, so the figure itself is the output.
         try:
-            view = self.widget(raw)
+            view = self.widget()
         except ImportError:
-            return bundle
+            png = base64.b64encode(self.static_png()).decode("ascii")
+            return {"image/png": png, "text/plain": STATIC_NOTE}
         data = view._repr_mimebundle_(include=include, exclude=exclude)
         if isinstance(data, tuple):
             data = data[0]
-        bundle.update({k: v for k, v in data.items() if k != "text/plain"})
+        bundle = {"text/plain": STATIC_NOTE, "text/markdown": self.static_note()}
+        bundle.update({k: v for k, v in data.items() if k not in ("text/plain", "text/html")})
         return bundle
 
 
