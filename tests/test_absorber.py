@@ -68,3 +68,60 @@ def test_damper_on_platform_suppresses_its_mode(plat, beam, iso):
 def test_bad_damper_input(kwargs, word):
     with pytest.raises(ValueError, match=word):
         ip.TunedMassDamper(**kwargs)
+
+
+# -- the one-degree-of-freedom system eq. (32) is derived for ---------------------------------
+def _two_dof_compliance(g, mu, r, eta, eta_p=0.0):
+    """K X / F from the 2x2 matrix equations (M = K = 1), not from the condensed formula."""
+    out = []
+    for gi in np.atleast_1d(g):
+        w2 = gi**2
+        ka = mu * r**2 * (1 + 1j * eta)  # damper spring, k_a = m_a omega_a^2
+        A = np.array([[1 + 1j * eta_p + ka - w2, -ka], [-ka, ka - mu * w2]])
+        out.append(np.linalg.solve(A, [1.0, 0.0])[0])
+    return np.array(out)
+
+
+def test_single_dof_compliance_is_the_two_dof_system():
+    g = np.array([0.0, 0.3, 0.9, 0.95, 1.0, 1.1, 2.5])
+    for mu, r, e, ep in ((0.1, 0.91, 0.39, 0.0), (0.05, 1.02, 0.1, 0.02)):
+        np.testing.assert_allclose(ip.absorber.single_dof_compliance(g, mu, r, e, ep),
+                                   _two_dof_compliance(g, mu, r, e, ep), rtol=1e-12)
+    assert ip.absorber.single_dof_compliance(0.0, 0.1, 0.9, 0.4) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("mu", [0.025, 0.1, 0.2])
+def test_fixed_points_do_not_depend_on_the_loss_factor(mu):
+    for r in (1 / (1 + mu), 0.95):
+        g, h = ip.absorber.fixed_points(mu, r)
+        assert g[0] < r < g[1] or g[0] < 1 < g[1]
+        for eta in (0.05, 0.3, 1.5):
+            np.testing.assert_allclose(
+                np.abs(ip.absorber.single_dof_compliance(g, mu, r, eta)), h, rtol=1e-9
+            )
+        # elsewhere the curves do depend on eta
+        c = [abs(ip.absorber.single_dof_compliance(1.0, mu, r, e)) for e in (0.05, 0.3)]
+        assert abs(c[0] - c[1]) > 0.1 * c[1]
+    g, h = ip.absorber.fixed_points(mu, 1 / (1 + mu))
+    np.testing.assert_allclose(h, np.sqrt(1 + 2 / mu), rtol=1e-12)  # equal heights
+    assert abs(np.diff(ip.absorber.fixed_points(mu, 0.95)[1])[0]) > 0.05  # mistuned: unequal
+
+
+@pytest.mark.parametrize("mu", [0.025, 0.1, 0.2])
+def test_fixed_point_loss_factors_give_eq32(mu):
+    e1, e2 = ip.absorber.fixed_point_loss_factors(mu)
+    assert e1 < e2
+    assert (e1**2 + e2**2) / 2 == pytest.approx(ip.optimal_absorber(mu)[1] ** 2, rel=1e-12)
+    r = 1 / (1 + mu)
+    g, _ = ip.absorber.fixed_points(mu, r)
+
+    def slope(gi, eta, h=1e-6):
+        c = lambda x: abs(ip.absorber.single_dof_compliance(x, mu, r, eta)) ** 2  # noqa: E731
+        return (c(gi + h) - c(gi - h)) / (2 * h)
+
+    # flat at the lower point with eta_1, at the upper one with eta_2, not the other way round
+    scale = np.sqrt(1 + 2 / mu) ** 2
+    assert abs(slope(g[0], e1)) < 1e-6 * scale and abs(slope(g[1], e2)) < 1e-6 * scale
+    assert abs(slope(g[0], e2)) > 1e-2 * scale and abs(slope(g[1], e1)) > 1e-2 * scale
+    with pytest.raises(ValueError, match="mass_ratio"):
+        ip.absorber.fixed_point_loss_factors(-0.1)

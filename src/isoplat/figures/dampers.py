@@ -10,7 +10,16 @@ Everything here is computed by the library (:mod:`isoplat`); the drawing functio
 * :func:`tuning_curves` / :func:`tuning_figure` -- first compliance peak as a function of the
   damper tuning around eq. (32) (book-only figure ``ch5-tuning``);
 * :func:`eq30_curves` / :func:`eq30_figure` -- the library's damper (force :math:`-K_a u(0)`)
-  against eq. (30) as printed (force :math:`-K_a u_0`) (book-only figure ``ch5-eq30``).
+  against eq. (30) as printed (force :math:`-K_a u_0`) (book-only figure ``ch5-eq30``);
+* :func:`zoom_curves` / :func:`zoom_figure` -- Figs 21 and 22 together on the resonance
+  zones, 100-1300 Hz (book-only figure ``ch5-zoom``);
+* :func:`sdof_peak` / :func:`sdof_optimum` -- eq. (32) on the one-degree-of-freedom system it
+  is derived for (the control for :func:`optimal_tuning`);
+* :func:`characteristic_roots`, :func:`damper_stroke` -- complex natural frequencies (modal
+  loss factors) of the damped platform and the stroke of its dampers;
+* :func:`fe_response_function` / :func:`fe_peak` -- the same responses and peaks from the
+  finite-element model (:mod:`isoplat.validation.fe`): the independent expectation of the
+  chapter's checks.
 
 Compliances, relative displacements per unit force and misalignments are referred to the
 static compliance :math:`1/k` of the platform *without* dampers (``plat.static_stiffness``),
@@ -22,10 +31,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import minimize
+from scipy.integrate import simpson
+from scipy.optimize import minimize, newton
 
 from .. import plotting, studies
-from ..absorber import TunedMassDamper, optimal_absorber, tune_absorber
+from ..absorber import TunedMassDamper, optimal_absorber, single_dof_compliance, tune_absorber
 from ..beam import Beam
 from ..isolator import PneumaticIsolator
 from ..platform import Platform
@@ -59,6 +69,17 @@ __all__ = [
     "fig21",
     "fig22_curves",
     "fig22",
+    "zoom_curves",
+    "zoom_figure",
+    "ZOOM_BAND",
+    "sdof_peak",
+    "sdof_optimum",
+    "isolation_modes",
+    "characteristic_roots",
+    "damper_stroke",
+    "stroke_function",
+    "fe_response_function",
+    "fe_peak",
 ]
 
 #: The paper's beam mass (kg) and length (m): arbitrary, the results are non-dimensional.
@@ -165,12 +186,15 @@ def peak(p, quantity, mode=1, k_ref=None, n_grid=None):
     """Resolved peak ``(f, value)`` of a response in the resonance zone of ``mode``.
 
     :func:`isoplat.studies.resonance_peak` on :func:`resonance_band`: never read off a
-    plotting grid.
+    plotting grid. The relative motions (expensive) start from a coarser grid (30 points,
+    3.5 % apart: the maximum still brackets a 1 %-wide peak) and zoom in three times.
     """
     lo, hi = resonance_band(p.beam, mode)
-    if n_grid is None:
-        n_grid = 240 if quantity in ("transmissibility", "compliance") else 60
-    return studies.resonance_peak(response_function(p, quantity, k_ref), lo, hi, n_grid=n_grid)
+    fun = response_function(p, quantity, k_ref)
+    if quantity in ("transmissibility", "compliance"):
+        return studies.resonance_peak(fun, lo, hi, n_grid=240 if n_grid is None else n_grid)
+    n_grid = 30 if n_grid is None else n_grid
+    return studies.resonance_peak(fun, lo, hi, n_grid=n_grid, zoom=3, n_zoom=11)
 
 
 # ------------------------------------------------------------------------------------------
@@ -352,7 +376,8 @@ def modal_mass_figure(plat=None, x=None, modes=(1, 2, 3)):
     ax.grid(True, which="major", color="0.80", linewidth=0.6)
     ax.set_xlabel(r"Damper position $x_a/L$")
     ax.set_ylabel(r"Effective modal mass $m_k(x_a)/m$")
-    plotting.legend(ax, loc="upper center", ncol=4)
+    # above the axes: inside, it would hide the spikes at the nodes
+    plotting.legend(ax, loc="lower center", bbox_to_anchor=(0.5, 1.01), ncol=4)
     fig.isoplat_lines = lines
     return fig
 
@@ -369,7 +394,8 @@ def first_peak(plat, ratio, eta, positions=(0.0,), mass_ratio=DAMPER_MASS_RATIO)
     f1 = float(plat.natural_frequencies(1)[0].real)
     ma = mass_ratio * plat.beam.mass
     p = with_dampers(plat, [TunedMassDamper(ma, ratio * f1, eta, x) for x in positions])
-    return peak(p, "compliance", 1, k_ref=plat.static_stiffness)[1]
+    # damped humps are broad (eta_a >~ 0.1): a coarser starting grid than peak()'s is enough
+    return peak(p, "compliance", 1, k_ref=plat.static_stiffness, n_grid=80)[1]
 
 
 def optimal_tuning(plat=None, positions=(0.0,), mass_ratio=DAMPER_MASS_RATIO):
@@ -527,9 +553,10 @@ def _draw(curves, name, damped_label):
             ax, *curves[f"{q}_rigid"], label="rigid beam"
         )
         plotting.loglog_axes(ax, xlim=(0.1, 2000.0), ylim=ylim, xlabel=XLABEL, ylabel=ylabel)
-    plotting.panel_label(a, "(a)", loc="lower left")
-    plotting.panel_label(b, "(b)", loc="lower left")
-    plotting.legend(a, loc="upper right")
+    plotting.panel_label(a, "(a)", loc="upper right")
+    plotting.panel_label(b, "(b)", loc="upper right")
+    # lower left: empty below 1e-5 at low frequencies (upper right would hide the curves)
+    plotting.legend(a, loc="lower left")
     fig.isoplat_lines = lines
     return fig
 
@@ -542,3 +569,258 @@ def fig21(plat=None, damped=None, f=None):
 def fig22(plat=None, damped=None, f=None):
     """Fig. 22: as Fig. 21 with the damper at x = L tuned to the second mode."""
     return _draw(fig22_curves(plat, damped, f), "fig22", "dampers on modes 1, 2")
+
+
+# ------------------------------------------------------------------------------------------
+# Zoom on the resonance zones (Figs 21 and 22 together)
+# ------------------------------------------------------------------------------------------
+#: Band of the zoom figure, Hz: the first three flexural resonances of the paper's beam.
+ZOOM_BAND = (100.0, 1300.0)
+
+
+def zoom_curves(plat=None, first=None, split=None, f=None):
+    """Figs 21 and 22 on :data:`ZOOM_BAND`: keys ``"<q>_undamped"``, ``"<q>_fig21"``,
+    ``"<q>_fig22"``, ``"<q>_rigid"`` for ``q`` in ``transmissibility``, ``compliance``
+    (:math:`|u(0)/u_0|` and :math:`k|u(0)/F|`, ``k`` of ``plat`` without dampers)."""
+    plat = paper_platform() if plat is None else plat
+    first = damped_platform(plat, "first") if first is None else first
+    split = damped_platform(plat, "split") if split is None else split
+    f = studies.frequency_grid(plat, *ZOOM_BAND, 500) if f is None else np.asarray(f, float)
+    c21 = _damped_curves(plat, first, f)
+    c22 = _damped_curves(plat, split, f)
+    out = {}
+    for q in ("transmissibility", "compliance"):
+        out[f"{q}_undamped"] = c21[f"{q}_undamped"]
+        out[f"{q}_fig21"] = c21[f"{q}_damped"]
+        out[f"{q}_fig22"] = c22[f"{q}_damped"]
+        out[f"{q}_rigid"] = c21[f"{q}_rigid"]
+    return out
+
+
+def zoom_figure(plat=None, first=None, split=None, f=None):
+    """Book-only figure ``ch5-zoom``: (a) transmissibility, (b) compliance, 100-1300 Hz."""
+    from matplotlib.ticker import FixedFormatter, FixedLocator
+
+    c = zoom_curves(plat, first, split, f)
+    fig, (a, b) = plotting.new_figure(1, 2, width=plotting.FIG_WIDTH, height=3.4)
+    lines = {}
+    for ax, q, ylabel, ylim in (
+        (a, "transmissibility", r"Transmissibility $|u(0)/u_0|$", (1e-7, 0.3)),
+        (b, "compliance", r"Compliance $k\,|u(0)/F|$", (1e-7, 1e-2)),
+    ):
+        lines[f"{q}_undamped"] = plotting.plot_flexible(
+            ax, *c[f"{q}_undamped"], color=UNDAMPED_COLOR, label="no dampers"
+        )
+        lines[f"{q}_fig21"] = plotting.plot_flexible(
+            ax, *c[f"{q}_fig21"], color=DAMPED_COLORS["fig21"], label="Fig. 21: both on mode 1"
+        )
+        lines[f"{q}_fig22"] = plotting.plot_flexible(
+            ax, *c[f"{q}_fig22"], color=DAMPED_COLORS["fig22"], ls="--",
+            label="Fig. 22: modes 1 and 2",
+        )
+        lines[f"{q}_rigid"] = plotting.plot_rigid(ax, *c[f"{q}_rigid"], label="rigid beam")
+        plotting.loglog_axes(ax, xlim=ZOOM_BAND, ylim=ylim, xlabel=XLABEL, ylabel=ylabel)
+        # one decade only: label 100, 200, 500, 1000 Hz
+        ticks = [100.0, 200.0, 500.0, 1000.0]
+        ax.xaxis.set_major_locator(FixedLocator(ticks))
+        ax.xaxis.set_major_formatter(FixedFormatter([f"{t:.0f}" for t in ticks]))
+    plotting.panel_label(a, "(a)", loc="upper right")
+    plotting.panel_label(b, "(b)", loc="upper right")
+    # lower left of (a) is empty (the curves stay above 1e-4 below 400 Hz)
+    plotting.legend(a, loc="lower left")
+    fig.isoplat_lines = lines
+    return fig
+
+
+# ------------------------------------------------------------------------------------------
+# Eq. (32) on the one-degree-of-freedom system it is derived for
+# ------------------------------------------------------------------------------------------
+def sdof_peak(mass_ratio, ratio, eta, primary_loss_factor=0.0):
+    r"""Highest peak of :math:`|KX/F|` of :func:`isoplat.absorber.single_dof_compliance`.
+
+    Searched on :math:`0.4 \le \omega/\omega_p \le 2` (both humps) by
+    :func:`isoplat.studies.resonance_peak`. Returns ``(g_peak, value)``.
+    """
+    def fun(g):
+        return np.abs(single_dof_compliance(g, mass_ratio, ratio, eta, primary_loss_factor))
+
+    return studies.resonance_peak(fun, 0.4, 2.0, n_grid=3000)
+
+
+def sdof_optimum(mass_ratio, primary_loss_factor=0.0):
+    """Tuning ratio and loss factor minimising :func:`sdof_peak` (Nelder-Mead from eq. 32).
+
+    Returns
+    -------
+    ratio, eta, peak : float
+    """
+    res = minimize(
+        lambda v: math.log(sdof_peak(mass_ratio, v[0], abs(v[1]), primary_loss_factor)[1]),
+        optimal_absorber(mass_ratio), method="Nelder-Mead",
+        options={"xatol": 1e-6, "fatol": 1e-10},
+    )
+    return float(res.x[0]), float(abs(res.x[1])), float(math.exp(res.fun))
+
+
+# ------------------------------------------------------------------------------------------
+# Natural frequencies and damper stroke of the damped platform
+# ------------------------------------------------------------------------------------------
+def isolation_modes(p):
+    r"""The isolation ("rigid body") roots of ``p``, actual and on springs :math:`K_L`.
+
+    Returns a dict:
+
+    * ``"bounce"``, ``"rocking"`` -- :meth:`Platform.rigid_body_frequencies` (3 complex Hz each);
+    * ``"bounce_overdamped"`` -- True when every bounce root is a pure decay;
+    * ``"rocking_pair"`` -- the oscillating rocking root (Re > 0), ``"rocking_frequency"`` its
+      modulus (Hz) and ``"rocking_zeta"`` its damping ratio :math:`\mathrm{Im}f/|f|`;
+    * ``"spring_bounce"``, ``"spring_rocking"`` -- the roots (Hz, real part) of the same
+      flexible platform, dampers included, with every isolator replaced by its static spring
+      :math:`K_L` (a :class:`PneumaticIsolator` with :math:`	au 	o 0`): the "bouncing"
+      frequencies the load-following isolators are meant to hold.
+    """
+    if not isinstance(p.isolator, PneumaticIsolator):
+        raise ValueError("isolation_modes needs a PneumaticIsolator model")
+    bounce, rocking = p.rigid_body_frequencies()
+    osc = rocking[rocking.real > 1e-6 * np.abs(rocking)]
+    springs = PneumaticIsolator(f0=p.isolator.f0, R=1.0 + 1e-6, tau=1e-6)
+    sb, sr = Platform(p.beam, springs, p.dampers, p.isolator_positions).rigid_body_frequencies()
+    pair = complex(osc[0])
+    return {
+        "bounce": bounce,
+        "rocking": rocking,
+        "bounce_overdamped": bool(np.all(np.abs(bounce.real) < 1e-3 * np.abs(bounce))),
+        "rocking_pair": pair,
+        "rocking_frequency": abs(pair),
+        "rocking_zeta": pair.imag / abs(pair),
+        "spring_bounce": float(np.max(sb.real)),
+        "spring_rocking": float(np.max(sr.real)),
+    }
+
+
+def characteristic_roots(p, f_lo, f_hi, n_re=8, im_fractions=(0.02, 0.15)):
+    r"""All complex natural frequencies of ``p`` with ``f_lo < Re f < f_hi``, Hz, ascending.
+
+    :meth:`Platform.natural_frequencies` follows only the roots that continue the beam's
+    flexural modes; a tuned damper adds a root of its own next to its mode. Here the
+    characteristic function of the platform (eq. 25 with eqs. 30-31) is searched by the
+    secant method from a grid of complex starting points (``n_re`` log-spaced real parts times
+    ``im_fractions``) plus each damper's own root :math:`f_a\sqrt{1 + i\eta_a}` and each
+    flexural root, and every root found is confirmed by :meth:`Platform.mode_shape` (which
+    raises unless the frequency is a natural one). ``2 Im f / Re f`` is the modal loss factor.
+
+    Notes
+    -----
+    Uses the platform's private ``_det_function`` (the one ``natural_frequencies`` uses): the
+    library has no public root search from a starting point. A multi-start search can miss a
+    root; the flexural roots in the band are always included.
+    """
+    starts = [complex(re, fr * re) for re in np.geomspace(f_lo, f_hi, n_re) for fr in im_fractions]
+    starts += [complex(d.frequency * np.sqrt(1 + 1j * d.loss_factor)) for d in p.dampers]
+    n_flex = int(np.sum(p.beam.free_free_frequencies(40) < 1.2 * f_hi))
+    flexural = [complex(r) for r in p.natural_frequencies(n_flex) if f_lo < r.real < f_hi]
+    found = list(flexural)
+    for guess in starts:
+        det = p._det_function(guess)
+        try:
+            root = complex(newton(det, guess, x1=guess * (1 + 1e-4), tol=1e-300,
+                                  rtol=1e-13, maxiter=60))
+        except (RuntimeError, OverflowError, ZeroDivisionError):
+            continue
+        if not (np.isfinite(root) and f_lo < root.real < f_hi and root.imag > 0):
+            continue
+        if any(abs(root - r) < 1e-7 * abs(r) for r in found):
+            continue
+        p.mode_shape(root, [0.0])  # raises ValueError if not a natural frequency
+        found.append(root)
+    return np.array(sorted(found, key=lambda z: z.real))
+
+
+def damper_stroke(p, f, excitation="floor", at=0.0):
+    r"""Stroke :math:`w - u` of each damper of ``p`` (mass motion relative to its foot).
+
+    From the damper's own equation, :math:`w = u/(1 - \omega^2/(\omega_a^2(1 + i\eta_a)))`, so
+    :math:`w - u = u(x_a)\,\rho/(1 - \rho)`, :math:`\rho = \omega^2/(\omega_a^2(1+i\eta_a))`.
+    Per unit floor amplitude (``excitation="floor"``) or per newton at ``at`` (``"force"``,
+    m/N).
+
+    Returns
+    -------
+    complex array (f.size, number of dampers)
+    """
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    if excitation not in ("floor", "force"):
+        raise ValueError(f"excitation must be 'floor' or 'force', got {excitation!r}")
+    r = p.floor_response(f) if excitation == "floor" else p.force_response(f, at)
+    u = r.displacement([d.at for d in p.dampers])
+    rho = np.array([(f / d.frequency) ** 2 / (1 + 1j * d.loss_factor) for d in p.dampers]).T
+    return u * rho / (1.0 - rho)
+
+
+def stroke_function(p, excitation="floor", damper=0, k_ref=None):
+    """Vectorised non-dimensional stroke of damper ``damper``: :math:`|w-u|/u_0` (floor) or
+    :math:`k|w-u|/F` (force at ``x = 0``; ``k`` default ``p.static_stiffness``)."""
+    k = p.static_stiffness if k_ref is None else float(k_ref)
+    scale = 1.0 if excitation == "floor" else k
+    return lambda f: scale * np.abs(damper_stroke(p, f, excitation)[:, damper])
+
+
+# ------------------------------------------------------------------------------------------
+# The independent reference: the finite-element model
+# ------------------------------------------------------------------------------------------
+def _diameter(z):
+    """max_{i,j} |z_i - z_j| of each row of a complex array (brute force)."""
+    return np.array([np.max(np.abs(row[:, None] - row[None, :])) for row in z])
+
+
+def fe_response_function(p, quantity, k_ref=None, n_elements=96, n_x=201):
+    r"""As :func:`response_function`, from the finite-element model :mod:`isoplat.validation.fe`.
+
+    Hermite beam elements (independent of the Krylov-function solution); relative
+    displacements and misalignments are the brute-force maxima over ``n_x`` equally spaced
+    points (the rigid-body part under a force by Simpson's rule, uniform :math:`\rho A`).
+    """
+    from ..validation import fe
+
+    k = p.static_stiffness if k_ref is None else float(k_ref)
+    L = p.beam.length
+    x = np.linspace(0.0, L, n_x)
+
+    def resp(f, excitation, xs, derivative=0):
+        return fe.fe_platform_response(p, f, xs, excitation=excitation, at=0.0,
+                                       n_elements=n_elements, derivative=derivative)
+
+    def flexural(f):
+        u = resp(f, "force", x)
+        uc = simpson(u, x=x, axis=1) / L
+        theta = 12.0 * simpson(u * (x - L / 2), x=x, axis=1) / L**3
+        return u - uc[:, None] - theta[:, None] * (x - L / 2)
+
+    funs = {
+        "transmissibility": lambda f: np.abs(resp(f, "floor", [0.0])[:, 0]),
+        "compliance": lambda f: k * np.abs(resp(f, "force", [0.0])[:, 0]),
+        "relative_floor": lambda f: _diameter(resp(f, "floor", x)),
+        "relative_force": lambda f: k * _diameter(flexural(f)),
+        "misalignment_floor": lambda f: L * _diameter(resp(f, "floor", x, 1)),
+        "misalignment_force": lambda f: k * L * _diameter(resp(f, "force", x, 1)),
+    }
+    if quantity not in funs:
+        raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
+    return funs[quantity]
+
+
+def fe_peak(p, quantity, mode=1, k_ref=None, near=None, width=0.03, n_grid=None, **fe_kw):
+    """Peak ``(f, value)`` of a response from the finite-element model.
+
+    Searched on :func:`resonance_band` of ``mode`` (``near=None``) or on
+    ``near * (1 -+ width)`` around a peak found otherwise; ``fe_kw`` go to
+    :func:`fe_response_function`.
+    """
+    fun = fe_response_function(p, quantity, k_ref, **fe_kw)
+    if near is None:
+        lo, hi = resonance_band(p.beam, mode)
+        n_grid = 40 if n_grid is None else n_grid  # 2.6 % apart: brackets a 1 %-wide peak
+        return studies.resonance_peak(fun, lo, hi, n_grid=n_grid, zoom=4, n_zoom=11)
+    n_grid = 9 if n_grid is None else n_grid
+    return studies.resonance_peak(fun, near * (1 - width), near * (1 + width), n_grid=n_grid,
+                                  zoom=3, n_zoom=9)
