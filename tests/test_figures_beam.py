@@ -194,6 +194,10 @@ def test_fig12_curves_equal_library(plat):
     lo = fq < 25
     np.testing.assert_allclose(q[lo], plat.floor_response(fq[lo]).relative_displacement(),
                                rtol=0.015)
+    fa, qa = c["quasi_static_misalignment"]
+    np.testing.assert_array_equal(fa, fq)
+    np.testing.assert_allclose(qa[lo], L * plat.floor_response(fq[lo]).misalignment(),
+                               rtol=0.015)
 
 
 def test_fig14_curves_equal_library(plat):
@@ -219,25 +223,79 @@ def test_quasi_static_bending_is_flat_in_the_rigid_zone(plat):
     qs = k * fb.quasi_static_relative_displacement(plat, f, "force")
     f1 = plat.natural_frequencies(1)[0].real
     assert np.all(du / qs > 1) and np.all(du / qs < 1 / (1 - (f / f1) ** 2))  # dynamic part
-    gA, gB = fb._quasi_static_shapes()
+    # with the first mode's amplification the quasi-static estimate is within 0.5 % (to 30 Hz)
+    amp = fb.first_mode_amplification(plat, f)
+    np.testing.assert_allclose(du[:3], qs[:3] * amp[:3], rtol=5e-3)
+    gA, gB = fb.quasi_static_shapes()
     xi = np.linspace(0, 1, 4001)
     g = gA(xi) - 6 * gB(xi)  # a_c = F/m, alpha = -6F/(mL): the free body under an end force
-    plateau = (g.max() - g.min()) * plat.relative_stiffness([0.0])[0, 0].real
-    np.testing.assert_allclose(qs[1:], plateau, rtol=0.05)
-    assert abs(qs[-1] / plateau - 1) < abs(qs[1] / plateau - 1)  # isolator forces fade
+    c, c_alpha = fb.free_body_bending_constants()
+    assert c == pytest.approx(g.max() - g.min(), rel=1e-12)
+    assert c_alpha == pytest.approx(1 / 12, rel=1e-9)  # end slopes of the free body's bending
+    plateau = c * plat.relative_stiffness([0.0])[0, 0].real
+    assert fb.quasi_static_plateaus(plat)["force_relative"] == pytest.approx(plateau, rel=1e-12)
+    # the isolator forces fade: far above the isolation range the estimate is the limit
+    far = k * fb.quasi_static_relative_displacement(plat, np.array([1000.0]), "force")[0]
+    assert far == pytest.approx(plateau, rel=1e-3)
+    assert abs(qs[-1] / plateau - 1) < abs(qs[1] / plateau - 1)
     # floor: the simply supported beam under its uniform inertia load, 5/384 beta^4
     r = plat.floor_response(np.array([10.0]))
     beta4 = (plat.beam.frequency_parameter([10.0]) ** 4).real
     uc = r.rigid_body_motion()[0]
     assert r.relative_displacement()[0] == pytest.approx(5 / 384 * beta4[0] * abs(uc[0]),
                                                          rel=3e-3)
+    # ... and its end slopes +-1/24: alpha L = beta^4 |u_c| / 12
+    assert L * r.misalignment()[0] == pytest.approx(beta4[0] * abs(uc[0]) / 12, rel=3e-3)
+
+
+def test_quasi_static_misalignment_matches_the_solver(plat):
+    k = plat.static_stiffness
+    f = np.array([0.3, 2.0, 10.0, 30.0])
+    amp = fb.first_mode_amplification(plat, f)
+    floor = fb.quasi_static_bending(plat, f, "floor", quantity="misalignment")
+    np.testing.assert_allclose(L * plat.floor_response(f).misalignment(), floor * amp,
+                               rtol=5e-3)
+    force = k * fb.quasi_static_bending(plat, f, "force", quantity="misalignment")
+    np.testing.assert_allclose(k * L * plat.force_response(f, 0.0).misalignment(), force * amp,
+                               rtol=5e-3)
+    p = fb.quasi_static_plateaus(plat)
+    kr0 = plat.relative_stiffness([0.0])[0, 0].real
+    assert p["floor_misalignment"] == pytest.approx(16 * kr0 / 6, rel=1e-12)
+    assert p["floor_relative"] == pytest.approx(5 / 192 * 16 * kr0, rel=1e-12)
+    with pytest.raises(ValueError):
+        fb.quasi_static_bending(plat, f, quantity="slope")
+
+
+def test_quasi_static_bending_is_not_amplified_by_an_isolator_resonance(plat):
+    """Floor: monotonic below f1/2; force: one ~13 % hump at the rocking pair (6.6 Hz)."""
+    k = plat.static_stiffness
+    f = np.geomspace(0.1, 100.0, 300)
+    floor = plat.floor_response(f).relative_displacement()
+    assert np.all(np.diff(floor) > 0) and fb.local_maxima(f, floor)[0].size == 0
+    force = k * plat.force_response(f, 0.0).relative_displacement()
+    fm, ym = fb.local_maxima(f, force)
+    assert fm.size == 1 and 6.0 < fm[0] < 7.2
+    plateau = k * plat.force_response(np.array([30.0]), 0.0).relative_displacement()[0]
+    assert 1.10 < ym[0] / plateau < 1.16
+    rock = plat.rigid_body_frequencies()[1]
+    pair = rock[np.abs(rock.real) > 1e-3]
+    assert abs(pair[0]) == pytest.approx(fm[0], rel=0.05)
 
 
 def test_fig12_fig14_figures(plat):
     for make, curves in ((fb.fig12, fb.fig12_curves), (fb.fig14, fb.fig14_curves)):
         fig = make(plat, F_SMALL)
         _loglog_hz(fig)
-        _widths_ok(fig, ["relative", "misalignment"], ["edge", "quasi_static"])
+        _widths_ok(fig, ["relative", "misalignment"],
+                   ["edge", "quasi_static", "quasi_static_misalignment"])
+        lines = fig.isoplat_lines
+        # the quasi-static estimate is drawn as markers (visible on the thick line), one per
+        # panel, and only the edge reference is in panel (a) alone
+        assert lines["quasi_static"].get_linestyle() == "None"
+        assert lines["quasi_static"].get_marker() == "o"
+        assert lines["quasi_static"].axes is fig.axes[0]
+        assert lines["quasi_static_misalignment"].axes is fig.axes[1]
+        assert lines["edge"].axes is fig.axes[0]
         _lines_hold_curves(fig, curves(plat, F_SMALL))
         assert "non-dimensional" in fig.axes[1].get_ylabel()
 
@@ -261,9 +319,20 @@ def test_fig13_curves_equal_library(plat):
     x = [0.0, L / 2, L]
     flex = k * np.abs(plat.compliance(F_SMALL, x, at=0.0))
     rig = k * np.abs(plat.rigid().compliance(F_SMALL, x, at=0.0))
+    free = k * np.abs(ip.free_body_compliance(plat.beam, F_SMALL, x, at=0.0))
     for j, name in enumerate(("end", "middle", "other")):
         np.testing.assert_allclose(c[f"{name}_flexible"][1], flex[:, j])
         np.testing.assert_allclose(c[f"{name}_rigid"][1], rig[:, j])
+        np.testing.assert_allclose(c[f"{name}_free_body"][1], free[:, j])
+        # the paper's "rigid body line": slope 1/f^2, by a fit
+        assert fb.log_slope(*c[f"{name}_free_body"]) == pytest.approx(-2.0, abs=1e-9)
+    # Newton: 4/(m w^2) at the end (apparent mass m/4), 1/(m w^2) mid-span, 2/(m w^2) far end
+    w2 = (2 * np.pi * F_SMALL) ** 2
+    np.testing.assert_allclose(c["end_free_body"][1], 4 * k / (M * w2), rtol=1e-12)
+    np.testing.assert_allclose(c["other_free_body"][1], 2 * k / (M * w2), rtol=1e-12)
+    # far above the isolation range the supported rigid platform approaches the free body
+    hf = fb.fig13_curves(plat, np.array([2000.0]))
+    assert hf["end_rigid"][1][0] == pytest.approx(hf["end_free_body"][1][0], rel=2e-3)
     # statics: the force sits on the isolator at x = 0
     s = fb.fig13_curves(plat, np.array([1e-4]))
     assert s["end_flexible"][1][0] == pytest.approx(1.0, rel=1e-6)
@@ -276,29 +345,99 @@ def test_fig13_figure(plat):
     assert len(fig.axes) == 3
     _loglog_hz(fig)
     _widths_ok(fig, ["end_flexible", "middle_flexible", "other_flexible"],
-               ["end_rigid", "middle_rigid", "other_rigid"])
+               ["end_rigid", "middle_rigid", "other_rigid", "end_free_body",
+                "middle_free_body", "other_free_body"])
+    assert fig.isoplat_lines["end_free_body"].get_linestyle() == "--"
     _lines_hold_curves(fig, fb.fig13_curves(plat, F_SMALL))
 
 
-def test_rigid_band_of_the_end_compliance(plat):
-    """10 % departure at 56 Hz, 3 dB at 103 Hz (exact solver and modal superposition agree)."""
-    rig = plat.rigid()
+def test_rigid_band_limits_one_criterion_set(plat):
+    """10 %, 3 dB, 6 dB and the antiresonance, for the compliance and the transmissibility.
 
-    def rigid(g):
-        return rig.compliance(g, [0.0])[:, 0]
+    Compliance: 56.0, 89.9, 110.5 Hz and the drive-point antiresonance at 137.9 Hz; edge
+    transmissibility: 30.4, 51.1, 65.4 and 88.2 Hz. Solver and modal superposition agree.
+    """
+    expected = {"compliance": (56.0, 89.9, 110.5, 137.9), "edge": (30.4, 51.1, 65.4, 88.2)}
+    for response, values in expected.items():
+        exact = fb.rigid_band_limits(plat, response)
+        modal = fb.rigid_band_limits(plat, response, model="modal")
+        one = fb.single_mode_band_estimates(plat, response)
+        for key, v in zip(("10 %", "3 dB", "6 dB", "antiresonance"), values, strict=True):
+            assert exact[key] == pytest.approx(v, abs=0.1), (response, key)
+            assert exact[key] == pytest.approx(modal[key], rel=1e-4), (response, key)
+            # mode 1 alone: the same picture, a few per cent higher
+            assert 1.0 < one[key] / exact[key] < 1.1, (response, key)
+        assert exact["10 %"] < exact["3 dB"] < exact["6 dB"] < exact["antiresonance"]
+    f1 = plat.natural_frequencies(1)[0].real
+    single = fb.single_mode_band_estimates(plat, "edge")
+    assert single["antiresonance"] == pytest.approx(f1 / math.sqrt(5), rel=1e-12)
+    assert fb.single_mode_band_estimates(plat)["antiresonance"] == pytest.approx(
+        f1 / math.sqrt(2), rel=1e-12)
+    # the level criterion: at the 3 dB limit |flexible/rigid| is 10^(-3/20)
+    c3 = fb.rigid_band_limits(plat)["3 dB"]
+    ratio = plat.compliance([c3], [0.0])[0, 0] / plat.rigid().compliance([c3], [0.0])[0, 0]
+    assert abs(ratio) == pytest.approx(10 ** (-3 / 20), rel=1e-8)
+    with pytest.raises(ValueError):
+        fb.rigid_band_limits(plat, "centre")
+    with pytest.raises(ValueError):
+        fb.rigid_band_limits(plat, model="fe")
 
-    for tol, expected in ((0.1, 56.0), (math.sqrt(2) - 1, 103.2)):
-        exact = studies.rigid_band_limit(lambda g: plat.compliance(g, [0.0])[:, 0], rigid,
-                                         200.0, tol)
-        modal = studies.rigid_band_limit(
-            lambda g: fb.modal_compliance(plat, g, [0.0])[:, 0], rigid, 200.0, tol)
-        assert exact == pytest.approx(expected, abs=0.5)
-        assert exact == pytest.approx(modal, rel=2e-4)
+
+def test_drive_point_antiresonances_interlace_with_the_peaks(plat):
+    anti = fb.drive_point_antiresonances(plat, 4)
+    peaks = plat.natural_frequencies(4).real
+    assert anti[0] == pytest.approx(137.94, abs=0.05)
+    assert np.all(anti < peaks) and np.all(anti[1:] > peaks[:-1])
+    c = np.abs(plat.compliance(np.concatenate([anti, anti * 1.01, anti / 1.01]), [0.0])[:, 0])
+    assert np.all(c[:4] < c[4:8]) and np.all(c[:4] < c[8:])
+
+
+def test_textbook_force_compliance_is_the_derived_analogue_of_eq28(plat):
+    """Eqs (29a)-(29b): C4 = -eps C1 + phi, right-hand sides -phi T and -phi (S - eps V)."""
+    f = np.geomspace(0.1, 600.0, 120)
+    x = [0.0, 0.7, L / 2, L]
+    exact = plat.compliance(f, x)
+    derived = fb.textbook_force_compliance(plat, f, x)
+    assert np.max(np.abs(derived - exact) / np.abs(exact).max(axis=1, keepdims=True)) < 1e-9
+    # a sign slip in phi (the force) would flip the response: the check can fail
+    assert np.max(np.abs(-derived - exact)) > 1e-3 * np.max(np.abs(exact))
+    with pytest.raises(ValueError):
+        fb.textbook_force_compliance(plat, [0.0], x)
+
+
+def test_local_peak_factor_and_log_slope():
+    assert fb.local_peak_factor(lambda f: 1 / f**2, 10.0) == pytest.approx(1.0, rel=1e-12)
+    assert fb.local_peak_factor(lambda f: 1 / np.abs(f - 9.9), 10.0) > 2
+    f = np.geomspace(1, 100, 20)
+    assert fb.log_slope(f, 3 / f**2) == pytest.approx(-2.0, abs=1e-12)
+
+
+def test_relative_motion_crossing_and_bending_fraction(plat):
+    fc = fb.relative_motion_crossing(plat)
+    r = plat.floor_response(np.array([fc]))
+    assert r.relative_displacement()[0] == pytest.approx(abs(r.displacement([0.0])[0, 0]),
+                                                         rel=1e-8)
+    edge = fb.rigid_band_limits(plat, "edge")
+    assert edge["3 dB"] < fc < edge["6 dB"]  # the chapter's wording relies on it
+    ft = fb.floor_bending_fraction_frequency(plat, 0.1)
+    beta4 = plat.beam.frequency_parameter([ft])[0] ** 4 * (1 + 1j * plat.beam.loss_factor)
+    assert 5 / 384 * beta4.real == pytest.approx(0.1, rel=1e-12)
 
 
 # -- independent computations ------------------------------------------------------------------
 def test_krylov_identities():
     assert max(fb.krylov_derivative_errors().values()) < 1e-14
+    # relative to the derivative itself the complex step of S = (cosh + cos)/2 cancels at
+    # small z (it is (sinh - sin)/2): the check, not the library, loses digits there
+    value = fb.krylov_derivative_errors(relative_to="value")
+    assert 1e-14 < value["dS/dz = V"] < 1e-11
+    assert max(v for k, v in value.items() if k != "dS/dz = V") < 1e-14
+    # the library's functions relative to their own size, against mpmath: no cancellation
+    assert max(fb.krylov_reference_errors(dps=30).values()) < 1e-15
+    naive_v = 0.5 * (np.sinh(1e-3) - np.sin(1e-3))  # what the series avoids
+    assert abs(naive_v / ip.krylov.V(1e-3) - 1) > 1e-12
+    with pytest.raises(ValueError):
+        fb.krylov_derivative_errors(relative_to="sinh")
     assert fb.characteristic_identity_error() < 1e-14
     for n in range(1, 9):
         assert fb.free_free_modal_mass(n) == pytest.approx(0.25, abs=1e-9)
@@ -311,6 +450,22 @@ def test_root_shifts(plat):
     np.testing.assert_allclose(s["actual"], s["actual_estimate"], rtol=1e-3)
     assert s["static"][0] == pytest.approx(2 * 1.0**2 / 200.0, rel=1e-4)
     assert s["actual"][0] == pytest.approx(0.16, abs=2e-3)
+
+
+def test_rigid_mode_roots_are_the_cubics(plat):
+    cubic = fb.rigid_mode_roots(plat)
+    assert cubic.shape == (2, 3)
+    refined = plat.rigid().rigid_body_frequencies()
+    for j in range(2):
+        for r in refined[j]:
+            assert np.min(np.abs(cubic[j] - r)) < 1e-9 * abs(r)
+    # each root solves w^2 (1 + i w tau) = W^2 (1 + i R w tau)
+    for W, row in zip(2 * np.pi * plat.nominal_rigid_body_frequencies(), cubic, strict=True):
+        w = 2 * np.pi * row
+        np.testing.assert_allclose(w**2 * (1 + 0.02j * w), W**2 * (1 + 16 * 0.02j * w),
+                                   rtol=1e-10)
+    assert np.all(cubic.imag > 0)  # all decay
+    assert np.allclose(cubic[0].real, 0.0, atol=1e-9)  # bounce: overdamped
 
 
 def test_modal_model_matches_solver(plat):

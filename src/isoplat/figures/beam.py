@@ -24,6 +24,7 @@ from .. import krylov, plotting, studies
 from ..beam import Beam
 from ..isolator import PneumaticIsolator, normalised_stiffness
 from ..platform import Platform
+from ..rigid import free_body_compliance
 
 __all__ = [
     "PAPER",
@@ -33,6 +34,7 @@ __all__ = [
     "characteristic_functions",
     "characteristic_roots",
     "real_stiffness_rigid_roots",
+    "rigid_mode_roots",
     "fig8_curves",
     "fig8",
     "mode_frequencies",
@@ -49,12 +51,27 @@ __all__ = [
     "free_free_mode",
     "free_free_modal_mass",
     "krylov_derivative_errors",
+    "krylov_reference_errors",
     "characteristic_identity_error",
     "root_shifts",
     "modal_receptance",
     "modal_transmissibility",
     "modal_compliance",
+    "textbook_force_compliance",
+    "rigid_band_limits",
+    "single_mode_band_estimates",
+    "drive_point_antiresonances",
+    "local_peak_factor",
+    "log_slope",
+    "quasi_static_shapes",
+    "quasi_static_bending",
     "quasi_static_relative_displacement",
+    "free_body_bending_constants",
+    "quasi_static_plateaus",
+    "first_mode_amplification",
+    "local_maxima",
+    "relative_motion_crossing",
+    "floor_bending_fraction_frequency",
     "mode_shape_ratios",
 ]
 
@@ -111,9 +128,11 @@ def _undamped(beam):
 def characteristic_functions(plat, f):
     r"""Characteristic functions of Fig. 8 at real frequencies ``f`` (Hz).
 
-    ``beta`` is the real frequency parameter of the undamped beam, ``free_free`` is eq. (20),
-    :math:`U^2 - TV`, and ``supported`` is eq. (25) with :math:`k_r = \mathrm{Re}\,K(\omega)
-    L^3/EI`: the real part of the isolator stiffness, as the paper's caption says.
+    ``beta`` is the real frequency parameter of the undamped beam, ``free_free`` is the
+    free-free determinant :math:`U^2 - TV` (the paper numbers it (20), like the derivative
+    relations before it; the book writes (20')), and ``supported`` is eq. (25) with
+    :math:`k_r = \mathrm{Re}\,K(\omega) L^3/EI`: the real part of the isolator stiffness, as
+    the paper's caption says.
 
     Returns
     -------
@@ -150,7 +169,8 @@ def real_stiffness_rigid_roots(plat=None):
     The rigid-body limits of the two low zero crossings of the supported curve of Fig. 8: for
     small :math:`\beta`, eq. (25) is :math:`(k_r^2/\beta^4)(1 - \beta^4/2k_r)(1 - \beta^4/6k_r)
     + O(k_r^2)`. With the real part of :math:`K` they sit above the nominal :math:`f_0` and
-    :math:`\sqrt3 f_0`, because :math:`\mathrm{Re}K > K_L` there.
+    :math:`\sqrt3 f_0`, because :math:`\mathrm{Re}K/K_L = (1 + R(\omega\tau)^2)/(1 +
+    (\omega\tau)^2) > 1` at every :math:`f > 0`.
     """
     plat = _plat(plat)
     K_L, R, tau = plat.isolator_parameters[0]
@@ -161,6 +181,29 @@ def real_stiffness_rigid_roots(plat=None):
 
     return np.array([brentq(g, 0.5 * f0, 20 * f0 * math.sqrt(R), args=(n,), xtol=1e-13)
                      for n in (1.0, 3.0)])
+
+
+def rigid_mode_roots(plat=None):
+    r"""Isolation roots of the rigid platform from the closed-form cubics, complex Hz, (2, 3).
+
+    A rigid mode of undamped frequency :math:`\Omega_j/2\pi` on :math:`K_L` (bounce
+    :math:`f_0`, rocking :math:`\sqrt3 f_0` for the paper's end isolators) obeys
+    :math:`\omega^2 = \Omega_j^2 (1 + iR\omega\tau)/(1 + i\omega\tau)` (eq. 4), i.e. the cubic
+    :math:`i\tau\omega^3 + \omega^2 - iR\tau\Omega_j^2\omega - \Omega_j^2 = 0`: three roots per
+    mode, not one pair, because the three-parameter :math:`K(\omega)` adds the chamber
+    relaxation (one root per mode is a pure decay). Row 0 bounce, row 1 rocking, each sorted
+    by :func:`isoplat.figures.rigid.cubic_isolation_roots`. Im f > 0 decays. Equal isolators
+    only (``plat.isolator_parameters`` must share R and tau).
+    """
+    from .rigid import cubic_isolation_roots
+
+    plat = _plat(plat)
+    params = {(R, tau) for _, R, tau in plat.isolator_parameters}
+    if len(params) != 1:
+        raise ValueError("rigid_mode_roots needs isolators with one R and tau")
+    (R, tau), = params
+    return np.array([cubic_isolation_roots(fn, R, tau)
+                     for fn in plat.nominal_rigid_body_frequencies()])
 
 
 def fig8_curves(plat=None, f=None):
@@ -187,7 +230,7 @@ def fig8_curves(plat=None, f=None):
 def fig8(plat=None, f=None):
     """Fig. 8: graphical solution of the characteristic equation.
 
-    Thin line free-free (eq. 20), thick line supported (eq. 25 with Re K); roots marked.
+    Thin line free-free (eq. 20'), thick line supported (eq. 25 with Re K); roots marked.
     """
     curves = fig8_curves(plat, f)
     fig, ax = plotting.new_figure(height=3.9)
@@ -197,7 +240,7 @@ def fig8(plat=None, f=None):
         label="supported by the isolators, eq. (25), Re K")
     lines["free_free"] = plotting.plot_rigid(
         ax, *curves["free_free"], color=plotting.COLORS[0], lw=1.2,
-        label="free-free, eq. (20)")
+        label="free-free, eq. (20′)")
     lines["supported_roots"] = ax.plot(
         *curves["supported_roots"], "o", ms=6.5, mfc="none", mec=plotting.COLORS[1], mew=1.6,
         label="roots (supported)", zorder=5)[0]
@@ -332,8 +375,12 @@ def fig10(plat=None, f=None):
 # ----------------------------------------------------------------------------------------
 # Figs 12 and 14 - relative displacement and misalignment
 # ----------------------------------------------------------------------------------------
-def _quasi_static_grid(plat, f, n=160):
-    """Where the quasi-static estimate is drawn: up to half the first flexural frequency."""
+def _quasi_static_grid(plat, f, n=14):
+    """Where the quasi-static estimate is marked: up to half the first flexural frequency.
+
+    A few points per decade: it is drawn as open markers, which stay visible on top of the
+    thick line they lie on.
+    """
     top = min(float(np.max(f)), 0.5 * float(plat.natural_frequencies(1)[0].real))
     return np.geomspace(float(np.min(f)), top, n)
 
@@ -341,37 +388,51 @@ def _quasi_static_grid(plat, f, n=160):
 def fig12_curves(plat=None, f=None):
     """Floor excitation: max relative displacement du/u0, max misalignment alpha L/u0.
 
-    Key ``edge`` is the absolute edge response |u(0)/u0|, drawn as a reference.
+    Key ``edge`` is the absolute edge response |u(0)/u0|, drawn as a reference in panel (a);
+    ``quasi_static`` and ``quasi_static_misalignment`` are the quasi-static bending estimates
+    (:func:`quasi_static_bending`) of the two panels.
     """
     plat = _plat(plat)
     f = diameter_grid(plat) if f is None else np.asarray(f, dtype=float)
     r = plat.floor_response(f)
     fq = _quasi_static_grid(plat, f)
+    L = plat.beam.length
     return {
         "relative": (f, r.relative_displacement()),
-        "misalignment": (f, r.misalignment() * plat.beam.length),
+        "misalignment": (f, r.misalignment() * L),
         "edge": (f, np.abs(r.displacement([0.0])[:, 0])),
-        "quasi_static": (fq, quasi_static_relative_displacement(plat, fq, "floor", n_grid=201)),
+        "quasi_static": (fq, quasi_static_bending(plat, fq, "floor", n_grid=201)),
+        "quasi_static_misalignment": (
+            fq, quasi_static_bending(plat, fq, "floor", quantity="misalignment", n_grid=201)),
     }
 
 
 def fig14_curves(plat=None, f=None, k_ref=None):
     """Force at x = 0: k du/F (flexural part) and k alpha L/F, referred to 1/k.
 
-    Key ``edge`` is the absolute end compliance k|u(0)/F|, drawn as a reference.
+    Key ``edge`` is the absolute end compliance k|u(0)/F|, drawn as a reference in panel (a);
+    ``quasi_static`` and ``quasi_static_misalignment`` as in :func:`fig12_curves`.
     """
     plat = _plat(plat)
     k = plat.static_stiffness if k_ref is None else float(k_ref)
     f = diameter_grid(plat) if f is None else np.asarray(f, dtype=float)
     r = plat.force_response(f, 0.0)
     fq = _quasi_static_grid(plat, f)
+    L = plat.beam.length
     return {
         "relative": (f, k * r.relative_displacement()),
-        "misalignment": (f, k * r.misalignment() * plat.beam.length),
+        "misalignment": (f, k * r.misalignment() * L),
         "edge": (f, k * np.abs(r.displacement([0.0])[:, 0])),
-        "quasi_static": (fq, k * quasi_static_relative_displacement(plat, fq, "force", 0.0,
-                                                                    n_grid=201)),
+        "quasi_static": (fq, k * quasi_static_bending(plat, fq, "force", 0.0, n_grid=201)),
+        "quasi_static_misalignment": (
+            fq, k * quasi_static_bending(plat, fq, "force", 0.0, quantity="misalignment",
+                                         n_grid=201)),
     }
+
+
+_QS_STYLE = {"color": "0.05", "ls": "none", "marker": "o", "ms": 5.0, "mfc": "white",
+             "mew": 1.2, "zorder": 4}
+_QS_LABEL = "quasi-static bending (rigid-body inertia loads)"
 
 
 def _motion_figure(curves, ylabels, edge_label, ylim_a):
@@ -383,11 +444,12 @@ def _motion_figure(curves, ylabels, edge_label, ylim_a):
                                                label=r"max relative displacement $\Delta u$")
     lines["edge"] = plotting.plot_reference(axes[0], *curves["edge"], label=edge_label)
     lines["quasi_static"] = plotting.plot_reference(
-        axes[0], *curves["quasi_static"], color="0.05", ls=(0, (1, 1.6)), lw=1.3,
-        label="quasi-static bending (rigid-body inertia loads)")
+        axes[0], *curves["quasi_static"], label=_QS_LABEL, **_QS_STYLE)
     lines["misalignment"] = plotting.plot_flexible(axes[1], *curves["misalignment"],
                                                    color=plotting.COLORS[1],
                                                    label=r"max misalignment $\alpha$")
+    lines["quasi_static_misalignment"] = plotting.plot_reference(
+        axes[1], *curves["quasi_static_misalignment"], label=_QS_LABEL, **_QS_STYLE)
     for ax, label, ylabel in zip(axes, ("(a)", "(b)"), ylabels):
         plotting.loglog_axes(ax, xlabel=_X_LABEL if label == "(b)" else "", ylabel=ylabel,
                              ylim=ylim_a if label == "(a)" else None)
@@ -423,8 +485,16 @@ def fig14(plat=None, f=None, k_ref=None):
 # ----------------------------------------------------------------------------------------
 # Fig. 13 - dynamic compliance
 # ----------------------------------------------------------------------------------------
+_FIG13_POINTS = ("end", "middle", "other")
+
+
 def fig13_curves(plat=None, f=None, k_ref=None):
-    """k|u/F| with the force at x = 0: at x = 0 (end), L/2 (middle) and L (other end)."""
+    """k|u/F| with the force at x = 0: at x = 0 (end), L/2 (middle) and L (other end).
+
+    Keys ``<point>_flexible``, ``<point>_rigid`` (the supported rigid platform) and
+    ``<point>_free_body``: the paper's "rigid body line", the free rigid body of
+    :func:`isoplat.free_body_compliance` (Newton's second law, slope -2 on log-log axes).
+    """
     plat = _plat(plat)
     k = plat.static_stiffness if k_ref is None else float(k_ref)
     f = response_grid(plat) if f is None else np.asarray(f, dtype=float)
@@ -432,15 +502,20 @@ def fig13_curves(plat=None, f=None, k_ref=None):
     x = [0.0, L / 2, L]
     flex = k * np.abs(plat.compliance(f, x, at=0.0))
     rig = k * np.abs(plat.rigid().compliance(f, x, at=0.0))
+    free = k * np.abs(free_body_compliance(plat.beam, f, x, at=0.0))
     out = {}
-    for j, name in enumerate(("end", "middle", "other")):
+    for j, name in enumerate(_FIG13_POINTS):
         out[f"{name}_flexible"] = (f, flex[:, j])
         out[f"{name}_rigid"] = (f, rig[:, j])
+        out[f"{name}_free_body"] = (f, free[:, j])
     return out
 
 
 def fig13(plat=None, f=None, k_ref=None):
-    """Fig. 13: compliance at the end (a), transfer to the middle (b) and other end (c)."""
+    """Fig. 13: compliance at the end (a), transfer to the middle (b) and other end (c).
+
+    Thick flexible, thin supported rigid platform, dashed the free rigid body.
+    """
     curves = fig13_curves(plat, f, k_ref)
     fig, lines = _pair_panels(
         curves,
@@ -448,6 +523,10 @@ def fig13(plat=None, f=None, k_ref=None):
          ("(b)", "middle_flexible", "middle_rigid", "middle, $x = L/2$"),
          ("(c)", "other_flexible", "other_rigid", "other end, $x = L$")],
         r"$k\,|u/F|$", height=7.6, ylim=(1e-7, 10.0))
+    for ax, name in zip(fig.axes, _FIG13_POINTS):
+        lines[f"{name}_free_body"] = plotting.plot_reference(
+            ax, *curves[f"{name}_free_body"], label=r"free rigid body ($1/f^2$)")
+        plotting.legend(ax, loc="lower left")
     fig.isoplat_lines = lines
     return fig
 
@@ -484,21 +563,72 @@ def free_free_modal_mass(n, n_quad=200):
     return float(0.5 * np.sum(w * free_free_mode(n, xi) ** 2))
 
 
-def krylov_derivative_errors(z=None, h=1e-30):
+def krylov_derivative_errors(z=None, h=1e-30, relative_to="cosh"):
     r"""Largest errors of the circular derivatives (eq. 20), by the complex-step method.
 
     :math:`dS/dz = V`, :math:`dV/dz = U`, :math:`dU/dz = T`, :math:`dT/dz = S` (with
     :math:`z = \kappa x` the factor :math:`\kappa` of eq. 20 is the chain rule). The complex
-    step :math:`\mathrm{Im} f(z + ih)/h` is exact to rounding (no subtractive cancellation).
-    Errors are relative to :math:`\cosh z`. Returns a dict ``{"dS = V": err, ...}``.
+    step :math:`\mathrm{Im} f(z + ih)/h` has no subtractive cancellation *of the step*, but it
+    differentiates the formula of ``f``: the step of :math:`S = (\cosh z + \cos z)/2` is
+    :math:`(\sinh z - \sin z)/2` formed by a subtraction, which cancels at small ``z``
+    (error :math:`\approx 6\epsilon/z^2` relative to :math:`V \approx z^3/6`).
+
+    Parameters
+    ----------
+    z : array_like, optional
+        Arguments, default 801 points on [0, 20].
+    h : float
+        Complex step.
+    relative_to : {"cosh", "value"}
+        Normalise each error by :math:`\cosh z` (the size of the terms; blind to small-z
+        cancellation) or by :math:`|G(z)|`, the derivative itself (``z = 0`` skipped, where
+        :math:`V = U = T = 0`).
+
+    Returns
+    -------
+    dict ``{"dS/dz = V": err, ...}``.
     """
     z = np.linspace(0.0, 20.0, 801) if z is None else np.asarray(z, dtype=float)
+    if relative_to not in ("cosh", "value"):
+        raise ValueError(f"relative_to must be 'cosh' or 'value', got {relative_to!r}")
     zc = z + 1j * h
     pairs = {"dS/dz = V": (krylov.S, krylov.V), "dV/dz = U": (krylov.V, krylov.U),
              "dU/dz = T": (krylov.U, krylov.T), "dT/dz = S": (krylov.T, krylov.S)}
-    scale = np.cosh(z)
-    return {k: float(np.max(np.abs(np.imag(fn(zc)) / h - dn(z)) / scale))
-            for k, (fn, dn) in pairs.items()}
+    out = {}
+    for key, (fn, dn) in pairs.items():
+        exact = dn(z)
+        err = np.abs(np.imag(fn(zc)) / h - exact)
+        if relative_to == "cosh":
+            out[key] = float(np.max(err / np.cosh(z)))
+        else:
+            keep = exact != 0
+            out[key] = float(np.max(err[keep] / np.abs(exact[keep])))
+    return out
+
+
+def krylov_reference_errors(z=None, dps=40):
+    r"""Largest error of the library's :math:`S, T, U, V` relative to their own size.
+
+    Against the closed forms of eq. (18) evaluated with ``dps``-digit mpmath arithmetic, on
+    ``z`` (default: 120 log points on [1e-4, 1] and 200 linear points on [1, 20], where
+    :math:`U \approx z^2/2` and :math:`V \approx z^3/6` are small and a naive
+    :math:`\cosh - \cos`, :math:`\sinh - \sin` would lose digits). Returns ``{"S": err, ...}``.
+    """
+    import mpmath as mp
+
+    if z is None:
+        z = np.concatenate([np.geomspace(1e-4, 1.0, 120), np.linspace(1.0, 20.0, 201)[1:]])
+    z = np.asarray(z, dtype=float)
+    forms = {"S": (1, 1), "T": (1, 1), "U": (1, -1), "V": (1, -1)}
+    out = {}
+    with mp.workdps(int(dps)):
+        for name, (a, b) in forms.items():
+            hyp, trig = (mp.cosh, mp.cos) if name in "SU" else (mp.sinh, mp.sin)
+            ref = np.array([float((a * hyp(mp.mpf(float(v))) + b * trig(mp.mpf(float(v)))) / 2)
+                            for v in z])
+            lib = getattr(krylov, name)(z)
+            out[name] = float(np.max(np.abs(lib - ref) / np.abs(ref)))
+    return out
 
 
 def characteristic_identity_error(beta=None):
@@ -607,11 +737,172 @@ def modal_compliance(plat, f, x, at=0.0, n_modes=30):
     return _modal_solve(plat, f, xi, "force", float(at) / L, n_modes)
 
 
-def _quasi_static_shapes():
-    """Flexural shapes (rigid part removed) under unit translational / rotational inertia load.
+def textbook_force_compliance(plat, f, x):
+    r"""u(x)/F (m/N) of the paper's case from the force analogue of eqs (27)-(28), float64.
 
-    Non-dimensional w(xi) with w'''' = -(A + B (xi - 1/2)), the end forces fixed by
-    equilibrium (A/2 - B/12 at xi = 0): returns polynomials (g_A, g_B).
+    Force F at x = 0, isolators at both ends (eq. 29). At x = 0, :math:`u'' = 0` gives
+    :math:`C_3 = 0` and :math:`EI\kappa^3C_4 = -KC_1 + F`, i.e. :math:`C_4 = -\epsilon C_1 +
+    \varphi` with :math:`\epsilon = k_r/\beta^3` and :math:`\varphi = FL^3/(EI\beta^3)`. At
+    x = L the matrix is that of eq. (23) and only the right-hand side differs from eq. (28):
+
+    .. math::
+        C_1(U - \epsilon T) + C_2V = -\varphi T, \qquad
+        C_1(T - 2\epsilon S + \epsilon^2V) + C_2(U - \epsilon T) = -\varphi(S - \epsilon V),
+
+    and :math:`u = C_1S + C_2T + (\varphi - \epsilon C_1)V`. Textbook Krylov functions: like
+    eq. (28) in float64 it loses about :math:`2\beta\log_{10}e` digits, so it serves as a
+    check of the derivation below ~1 kHz only. Needs ``f > 0``, the paper's end isolators,
+    no dampers. Complex EI in both :math:`\beta` and :math:`k_r`.
+    """
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    if np.any(f <= 0):
+        raise ValueError("textbook_force_compliance needs f > 0")
+    L = plat.beam.length
+    if plat.dampers or tuple(plat.isolator_positions) != (0.0, L):
+        raise ValueError("textbook_force_compliance is the paper's case: end isolators only")
+    EI = plat.beam.complex_bending_stiffness
+    beta = plat.beam.frequency_parameter(f)[:, None]
+    K = plat.isolator_stiffness(f)[:, :1]
+    eps = K * L**3 / (EI * beta**3)
+    phi = L**3 / (EI * beta**3)
+    s, t, u, v = krylov.S(beta), krylov.T(beta), krylov.U(beta), krylov.V(beta)
+    m11, m12 = u - eps * t, v
+    m21, m22 = t - 2 * eps * s + eps**2 * v, u - eps * t
+    r1, r2 = -phi * t, -phi * (s - eps * v)
+    det = m11 * m22 - m12 * m21
+    c1 = (r1 * m22 - m12 * r2) / det
+    c2 = (m11 * r2 - m21 * r1) / det
+    z = beta * np.atleast_1d(np.asarray(x, dtype=float))[None, :] / L
+    return c1 * krylov.S(z) + c2 * krylov.T(z) + (phi - eps * c1) * krylov.V(z)
+
+
+def _band_responses(plat, response, model):
+    rig = plat.rigid()
+    if response == "compliance":
+        solver = plat.compliance
+        modal = modal_compliance
+        rigid_fn = rig.compliance
+    elif response == "edge":
+        solver = plat.transmissibility
+        modal = modal_transmissibility
+        rigid_fn = rig.transmissibility
+    else:
+        raise ValueError(f"response must be 'compliance' or 'edge', got {response!r}")
+
+    def rigid(f):
+        return rigid_fn(f, [0.0])[:, 0]
+
+    if model == "modal":
+        def flex(f):
+            return modal(plat, f, [0.0])[:, 0]
+    else:
+        def flex(f):
+            return solver(f, [0.0])[:, 0]
+    return flex, rigid
+
+
+def rigid_band_limits(plat=None, response="compliance", model="solver"):
+    r"""Where the flexible platform leaves the rigid one below the first mode, Hz.
+
+    One set of criteria for both responses (:func:`isoplat.studies.rigid_band_limit`, searched
+    up to the first flexural frequency): ``"10 %"``, the complex deviation
+    :math:`|H_{flex}/H_{rigid} - 1| = 0.1`; ``"3 dB"`` and ``"6 dB"``, the level difference
+    :math:`|20\log_{10}|H_{flex}/H_{rigid}|| = 3, 6` (ratios 0.708 and 0.501: below the first
+    mode the ratio is nearly real and falls, so the curves part downwards); ``"antiresonance"``,
+    the minimum of :math:`|H_{flex}|` between 0.25 and 0.95 of the first flexural frequency,
+    where the ratio passes close to zero. It comes *before* the first peak.
+
+    Parameters
+    ----------
+    response : {"compliance", "edge"}
+        End compliance :math:`u(0)/F` (force at x = 0) or edge transmissibility
+        :math:`u(0)/u_0`.
+    model : {"solver", "modal"}
+        The library's solver, or the independent free-free modal superposition
+        (:func:`modal_compliance`, :func:`modal_transmissibility`).
+    """
+    plat = _plat(plat)
+    if model not in ("solver", "modal"):
+        raise ValueError(f"model must be 'solver' or 'modal', got {model!r}")
+    flex, rigid = _band_responses(plat, response, model)
+    f_1 = float(plat.natural_frequencies(1)[0].real)
+    # the departure grows monotonically below the first mode: a coarse starting grid (3.5 %
+    # steps) brackets the first crossing, Brent's method does the rest
+    kw = {"f_min": 0.1, "n_grid": 200}
+    return {
+        "10 %": studies.rigid_band_limit(flex, rigid, f_1, 0.1, **kw),
+        "3 dB": studies.rigid_band_limit(flex, rigid, f_1, decibels=3.0, **kw),
+        "6 dB": studies.rigid_band_limit(flex, rigid, f_1, decibels=6.0, **kw),
+        "antiresonance": studies.resonance_peak(lambda f: 1.0 / np.abs(flex(f)),
+                                                0.25 * f_1, 0.95 * f_1, n_grid=100)[0],
+    }
+
+
+def single_mode_band_estimates(plat=None, response="compliance"):
+    r"""First-mode-only estimates of :func:`rigid_band_limits`, Hz.
+
+    By modal superposition with the free-free modes (effective mass :math:`m/4` at an end),
+    below the first mode the ratio of the flexible to the rigid response is, keeping mode 1
+    only and :math:`x = (f/f_1)^2`,
+
+    * end compliance (the rigid end's apparent mass is also :math:`m/4`):
+      :math:`1 - x/(1 - x)`;
+    * edge transmissibility (rigid bounce: the whole mass :math:`m`): :math:`1 - 4x/(1 - x)`.
+
+    A ratio :math:`r` is reached at :math:`x = (1 - r)/(1 - r + w)`, ``w`` = 1 or 4: the 10 %
+    limit at :math:`r = 0.9`, 3 dB and 6 dB at :math:`r = 10^{-3/20}, 10^{-6/20}`, and the
+    antiresonance at :math:`r = 0` (:math:`f_1/\sqrt2` and :math:`f_1/\sqrt5`). ``f_1`` is the
+    platform's first damped natural frequency. Same keys as :func:`rigid_band_limits`.
+    """
+    plat = _plat(plat)
+    weights = {"compliance": 1.0, "edge": 4.0}
+    if response not in weights:
+        raise ValueError(f"response must be 'compliance' or 'edge', got {response!r}")
+    w = weights[response]
+    f_1 = float(plat.natural_frequencies(1)[0].real)
+    ratios = {"10 %": 0.9, "3 dB": 10 ** (-3 / 20), "6 dB": 10 ** (-6 / 20), "antiresonance": 0.0}
+    return {key: f_1 * math.sqrt((1 - r) / (1 - r + w)) for key, r in ratios.items()}
+
+
+def drive_point_antiresonances(plat=None, n=4, at=0.0):
+    """Minima of the drive-point compliance |u(at)/F| below and between flexural peaks, Hz.
+
+    Drive-point antiresonances interlace with the resonances; with the isolation roots near
+    1 Hz, the first flexural antiresonance lies *below* the first flexural peak. Returns the
+    ``n`` minima in (0.25 f_1, f_1), (f_1, f_2), ..., (f_{n-1}, f_n).
+    """
+    plat = _plat(plat)
+    fr = plat.natural_frequencies(n).real
+    edges = np.concatenate([[0.25 * fr[0]], fr])
+
+    def inverse(f):
+        return 1.0 / np.abs(plat.compliance(f, [at], at=at)[:, 0])
+
+    return np.array([studies.resonance_peak(inverse, 1.005 * lo, 0.995 * hi)[0]
+                     for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
+
+
+def local_peak_factor(fun, f, step=1.05):
+    """``y(f) / sqrt(y(f/step) y(f step))`` for a positive ``fun``: 1 = no peak on log axes."""
+    y = np.asarray(fun(np.array([f / step, f, f * step])), dtype=float)
+    return float(y[1] / math.sqrt(y[0] * y[2]))
+
+
+def log_slope(f, y):
+    """Least-squares slope of log10 |y| against log10 f (-2 for a 1/f^2 line)."""
+    return float(np.polyfit(np.log10(np.asarray(f, dtype=float)),
+                            np.log10(np.abs(np.asarray(y))), 1)[0])
+
+
+def quasi_static_shapes():
+    r"""Flexural shapes (rigid part removed) under unit translational / rotational inertia load.
+
+    Non-dimensional :math:`w(\xi)`, :math:`\xi = x/L`, with
+    :math:`d^4w/d\xi^4 = -(A + B(\xi - 1/2))` and the end forces fixed by equilibrium
+    (:math:`A/2 - B/12` at :math:`\xi = 0`), the mean and the first moment of :math:`w`
+    removed: returns the polynomials ``(g_A, g_B)``. For the floor case (:math:`B = 0`)
+    :math:`g_A` is the simply supported beam under a uniform load (midspan 5/384, end slopes
+    :math:`\pm 1/24`).
     """
     P = np.polynomial.Polynomial
     xi = P([0.0, 1.0])
@@ -625,17 +916,25 @@ def _quasi_static_shapes():
     return out[0], out[1]
 
 
-def quasi_static_relative_displacement(plat, f, kind="floor", at=0.0, n_grid=1001):
-    r"""Max relative (flexural) displacement from quasi-static bending, per u0 or m/N.
+def _diameter(g):
+    return np.array([np.max(np.abs(row[:, None] - row[None, :])) for row in g])
+
+
+def quasi_static_bending(plat, f, kind="floor", at=0.0, quantity="displacement", n_grid=1001):
+    r"""Quasi-static estimate of the max relative displacement or misalignment, per u0 or m/N.
 
     Well below the first flexural mode the beam bends statically under the d'Alembert loads
-    of its rigid-body motion, :math:`-\rho A(a_c + \alpha(x - L/2))`, balanced by the end
+    of its rigid-body motion, :math:`-\rho A(a_c + \ddot\theta(x - L/2))`, balanced by the end
     forces (isolators and the force at an end). The accelerations come from the *rigid*
-    platform (:meth:`Platform.rigid`), the bending from polynomial integration, the maximum
-    over pairs of points from a fine grid. For floor motion this is
-    :math:`\tfrac{5}{384}\beta^4|u_c|` (the simply supported beam under uniform load).
-    Only for external forces at the ends (the paper's case).
+    platform (:meth:`Platform.rigid`), the bending from polynomial integration
+    (:func:`quasi_static_shapes`), the maximum over pairs of points from a grid of ``n_grid``
+    points. ``quantity="displacement"`` gives :math:`\Delta u = \max|u(x_2) - u(x_1)|` (for
+    floor motion :math:`\tfrac{5}{384}\beta^4|u_c|`, the simply supported beam under uniform
+    load); ``"misalignment"`` gives :math:`\alpha L = L\max|u'(x_2) - u'(x_1)|`
+    (:math:`\beta^4|u_c|/12` for floor motion). Only for external forces at the ends.
     """
+    if quantity not in ("displacement", "misalignment"):
+        raise ValueError(f"quantity must be 'displacement' or 'misalignment', got {quantity!r}")
     f = np.atleast_1d(np.asarray(f, dtype=float))
     beam = plat.beam
     L, m, EI = beam.length, beam.mass, beam.complex_bending_stiffness
@@ -645,10 +944,103 @@ def quasi_static_relative_displacement(plat, f, kind="floor", at=0.0, n_grid=100
     w2 = (2 * np.pi * f) ** 2
     A = m * L**3 * (-w2 * uc) / EI
     B = m * L**4 * (-w2 * theta) / EI
-    gA, gB = _quasi_static_shapes()
+    gA, gB = quasi_static_shapes()
+    if quantity == "misalignment":
+        gA, gB = gA.deriv(), gB.deriv()
     xi = np.linspace(0.0, 1.0, n_grid)
-    g = A[:, None] * gA(xi)[None] + B[:, None] * gB(xi)[None]
-    return np.array([np.max(np.abs(row[:, None] - row[None, :])) for row in g])
+    return _diameter(A[:, None] * gA(xi)[None] + B[:, None] * gB(xi)[None])
+
+
+def quasi_static_relative_displacement(plat, f, kind="floor", at=0.0, n_grid=1001):
+    """Max relative (flexural) displacement from quasi-static bending, per u0 or m/N.
+
+    :func:`quasi_static_bending` with ``quantity="displacement"``.
+    """
+    return quasi_static_bending(plat, f, kind, at, "displacement", n_grid)
+
+
+def free_body_bending_constants(n_grid=4001):
+    r"""Bending of the free rigid body under an end force: ``(c, c_alpha)``.
+
+    The end force F accelerates the free beam by :math:`a_c = F/m` and
+    :math:`\ddot\theta = -6F/(mL)` (moment :math:`-FL/2`, :math:`J = mL^2/12`); its d'Alembert
+    load :math:`-\frac{F}{L}(4 - 6x/L)` bends the beam by :math:`\Delta u = c\,FL^3/EI` and
+    tilts its parts against each other by :math:`\alpha L = c_\alpha FL^3/EI`.
+    """
+    gA, gB = quasi_static_shapes()
+    g = gA - 6 * gB
+    xi = np.linspace(0.0, 1.0, n_grid)
+    w, dw = g(xi), g.deriv()(xi)
+    return float(w.max() - w.min()), float(dw.max() - dw.min())
+
+
+def quasi_static_plateaus(plat=None):
+    r"""Closed-form plateaus of quasi-static bending in the rigid-body band (non-dimensional).
+
+    Floor motion, above the isolation range: :math:`|u_c/u_0| \to 2|K|/m\omega^2`, so
+    :math:`\Delta u/u_0 = \tfrac{5}{384}\beta^4|u_c| \to \tfrac{5}{192}|k_r|` and
+    :math:`\alpha L/u_0 = \beta^4|u_c|/12 \to |k_r|/6`, with :math:`|k_r| \to Rk_r(0)` as
+    :math:`K \to K_H = RK_L`. End force, referred to :math:`1/k`: the free-body bending
+    :math:`k\Delta u/F \to c\,k_r(0)` and :math:`k\alpha L/F \to c_\alpha k_r(0)`
+    (:func:`free_body_bending_constants`). Keys ``floor_relative``, ``floor_misalignment``,
+    ``force_relative``, ``force_misalignment``. These are limits: at a finite frequency the
+    isolator forces and the first mode's dynamic amplification still add a few per cent.
+    """
+    plat = _plat(plat)
+    K_L, R, _ = plat.isolator_parameters[0]
+    kr0 = K_L * plat.beam.length**3 / plat.beam.bending_stiffness
+    c, c_alpha = free_body_bending_constants()
+    return {
+        "floor_relative": 5.0 / 192.0 * R * kr0,
+        "floor_misalignment": R * kr0 / 6.0,
+        "force_relative": c * kr0,
+        "force_misalignment": c_alpha * kr0,
+    }
+
+
+def first_mode_amplification(plat, f):
+    r""":math:`1/(1 - (f/f_1)^2)` with the undamped free-free :math:`f_1`.
+
+    The dynamic amplification of the (mostly first-mode) quasi-static deflection.
+    """
+    f1 = float(_undamped(plat.beam).free_free_frequencies(1)[0])
+    return 1.0 / (1.0 - (np.asarray(f, dtype=float) / f1) ** 2)
+
+
+def local_maxima(f, y):
+    """Interior local maxima of a sampled curve: arrays ``(f_i, y_i)``."""
+    f, y = np.asarray(f), np.asarray(y)
+    inner = np.nonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:]))[0] + 1
+    return f[inner], y[inner]
+
+
+def relative_motion_crossing(plat=None, f_lo=20.0, f_hi=None):
+    r"""Floor motion: where the max relative displacement reaches the edge motion, Hz.
+
+    The root of :math:`\Delta u/u_0 = |u(0)/u_0|` between ``f_lo`` and ``f_hi`` (default: the
+    edge antiresonance, where the edge motion has its minimum), by Brent's method.
+    """
+    plat = _plat(plat)
+    if f_hi is None:
+        f_hi = rigid_band_limits(plat, "edge")["antiresonance"]
+
+    def g(f):
+        r = plat.floor_response(np.array([f]))
+        return float(r.relative_displacement()[0] - abs(r.displacement([0.0])[0, 0]))
+
+    return float(brentq(g, f_lo, f_hi, xtol=1e-10))
+
+
+def floor_bending_fraction_frequency(plat=None, fraction=0.1):
+    r"""Frequency where the quasi-static floor bending is ``fraction`` of the rigid motion, Hz.
+
+    :math:`\Delta u/|u_c| = \tfrac{5}{384}\beta^4` with :math:`\beta^4 = m\omega^2L^3/EI`
+    (undamped), solved for :math:`\omega`.
+    """
+    plat = _plat(plat)
+    b = plat.beam
+    w2 = fraction * 384.0 / 5.0 * b.bending_stiffness / (b.mass * b.length**3)
+    return math.sqrt(w2) / (2 * math.pi)
 
 
 def mode_shape_ratios(n):

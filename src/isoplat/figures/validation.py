@@ -10,9 +10,17 @@ from ..validation.mpref import mp_platform_response
 from ..validation.textbook import paper_transmissibility
 
 __all__ = [
+    "XI",
+    "FORCE_AT",
+    "REFERENCE_DPS",
+    "ROOT_DPS",
     "paper_platform",
+    "accuracy_frequencies",
     "accuracy_curves",
     "accuracy_figure",
+    "textbook_transmissibility",
+    "textbook_breakdown",
+    "drive_point_loss",
     "convergence_curves",
     "convergence_figure",
     "root_table",
@@ -20,6 +28,17 @@ __all__ = [
 
 #: Positions (fractions of L) where the accuracy is measured.
 XI = np.array([0.0, 0.13, 0.5, 0.77, 1.0])
+
+#: Force positions (fractions of L) of the accuracy check: the paper's end, and an interior
+#: point (x = 2.0 m on the paper's 2.4 m beam), where the force splits a segment of the solver.
+FORCE_AT = (0.0, 5.0 / 6.0)
+
+#: Significant digits of the mpmath reference in the accuracy check (the working precision is
+#: raised with frequency on top of this, see :mod:`isoplat.validation.mpref`).
+REFERENCE_DPS = 30
+
+#: Digits of the mpmath root search in :func:`root_table` (mpref's default).
+ROOT_DPS = 50
 
 
 def paper_platform(mass=300.0, length=2.4):
@@ -32,49 +51,138 @@ def _rel(a, b):
     return np.max(np.abs(a - b), axis=1) / np.max(np.abs(b), axis=1)
 
 
-def accuracy_curves(plat=None, f=None, dps=30):
-    """Relative error against the mpmath reference over frequency.
+def accuracy_frequencies(plat=None, f_min=1e-3, f_max=5e4, n_log=36):
+    """Frequencies of the accuracy check, Hz: a log grid plus every flexural resonance.
 
-    Keys: ``"floor"`` and ``"force"`` (isoplat closed form, transmissibility and compliance
-    with the force at x = 0) and ``"textbook"`` (the paper's eqs 27-28 in float64).
-    Errors are relative to the largest |reference| over the positions :data:`XI`.
+    Returns ``(f, is_resonance)``: the sorted union of ``n_log`` log-spaced points and the
+    damped natural frequencies Re f_n below ``f_max`` (where the response, and any relative
+    error of the solver's pivots, is largest), and a mask of the latter.
     """
     plat = paper_platform() if plat is None else plat
-    f = np.geomspace(1e-3, 5e4, 36) if f is None else np.asarray(f, dtype=float)
-    x = XI * plat.beam.length
-    ref_floor = mp_platform_response(plat, f, x, excitation="floor", dps=dps)
-    ref_force = mp_platform_response(plat, f, x, excitation="force", at=0.0, dps=dps)
+    n_modes = int(np.sum(plat.beam.free_free_frequencies(200) < 1.2 * f_max))
+    fr = plat.natural_frequencies(n_modes).real
+    fr = fr[(fr > f_min) & (fr < f_max)]
+    f = np.concatenate([np.geomspace(f_min, f_max, n_log), fr])
+    order = np.argsort(f)
+    is_res = np.concatenate([np.zeros(n_log, bool), np.ones(fr.size, bool)])
+    return f[order], is_res[order]
+
+
+def textbook_transmissibility(plat, f):
+    """u(x)/u0 at the positions :data:`XI` from the paper's eqs (27)-(28) in float64.
+
+    :func:`isoplat.validation.textbook.paper_transmissibility` with the platform's
+    parameters (isolators at the ends, pneumatic isolator); ``f > 0``.
+    """
     iso = plat.isolator
-    text = paper_transmissibility(f, XI, f0=iso.f0, R=iso.R, tau=iso.tau, f1=plat.beam.f1,
+    return paper_transmissibility(f, XI, f0=iso.f0, R=iso.R, tau=iso.tau, f1=plat.beam.f1,
                                   eta=plat.beam.loss_factor)
-    with np.errstate(all="ignore"):
-        text_err = np.nan_to_num(_rel(text, ref_floor), nan=1.0, posinf=1.0)
+
+
+def accuracy_curves(plat=None, f=None, dps=REFERENCE_DPS, force_at=FORCE_AT):
+    """Relative error against the mpmath reference over frequency.
+
+    Keys: ``"floor"`` (isoplat transmissibility), ``"force"`` (compliance, force at
+    ``force_at[0]`` L), ``"force_interior"`` (force at ``force_at[1]`` L) and ``"textbook"``
+    (the paper's eqs 27-28 in float64, *not* clipped: it grows far beyond 1). Errors are
+    relative to the largest |reference| over the positions :data:`XI`; the reference
+    (:func:`isoplat.validation.mpref.mp_platform_response`) carries ``dps`` significant digits.
+    Default frequencies: :func:`accuracy_frequencies` (log grid plus the resonances).
+    Non-finite textbook values (overflow) are returned as nan.
+    """
+    plat = paper_platform() if plat is None else plat
+    f = accuracy_frequencies(plat)[0] if f is None else np.asarray(f, dtype=float)
+    L = plat.beam.length
+    x = XI * L
+    ref_floor = mp_platform_response(plat, f, x, excitation="floor", dps=dps)
     eps = np.finfo(float).eps / 2  # an exact result still shows as eps on a log axis
-    return {
-        "floor": (f, np.maximum(_rel(plat.transmissibility(f, x), ref_floor), eps)),
-        "force": (f, np.maximum(_rel(plat.compliance(f, x, at=0.0), ref_force), eps)),
-        "textbook": (f, np.maximum(np.minimum(text_err, 1.0), eps)),
-    }
+    out = {"floor": (f, np.maximum(_rel(plat.transmissibility(f, x), ref_floor), eps))}
+    for key, a in zip(("force", "force_interior"), force_at, strict=True):
+        ref = mp_platform_response(plat, f, x, excitation="force", at=a * L, dps=dps)
+        out[key] = (f, np.maximum(_rel(plat.compliance(f, x, at=a * L), ref), eps))
+    with np.errstate(all="ignore"):
+        text_err = _rel(textbook_transmissibility(plat, f), ref_floor)
+    text_err = np.where(np.isfinite(text_err), np.maximum(text_err, eps), np.nan)
+    out["textbook"] = (f, text_err)
+    return out
 
 
 def accuracy_figure(curves=None):
-    """Relative error of the closed form and of the textbook form against 50-digit mpmath."""
+    """Relative error of the closed form and of the textbook form against the mpmath reference.
+
+    The reference carries :data:`REFERENCE_DPS` (30) significant digits. The textbook error
+    is drawn unclipped.
+    """
     curves = accuracy_curves() if curves is None else curves
-    fig, ax = plotting.new_figure(height=3.4)
+    fig, ax = plotting.new_figure(height=3.6)
     lines = {
         "floor": plotting.plot_flexible(ax, *curves["floor"], label="isoplat, transmissibility",
                                         marker="o", ms=3),
-        "force": plotting.plot_flexible(ax, *curves["force"], label="isoplat, compliance",
+        "force": plotting.plot_flexible(ax, *curves["force"],
+                                        label="isoplat, compliance (force at $x = 0$)",
                                         marker="s", ms=3),
+        "force_interior": plotting.plot_flexible(
+            ax, *curves["force_interior"], label="isoplat, compliance (force at $x = 5L/6$)",
+            marker="D", ms=3),
         "textbook": plotting.plot_rigid(ax, *curves["textbook"],
                                         label="paper's eqs 27-28 in float64", marker="^", ms=3),
     }
-    plotting.loglog_axes(ax, ylabel="relative error", ylim=(1e-17, 3.0))
+    f = curves["floor"][0]
+    plotting.loglog_axes(ax, ylabel="relative error", ylim=(1e-17, 1e31),
+                         xlim=(f.min() / 1.5, f.max() * 1.5))
+    ax.set_yticks([1e-16, 1e-12, 1e-8, 1e-4, 1.0, 1e4, 1e8, 1e12, 1e16, 1e20, 1e24, 1e28])
     ax.axhline(1e-10, color="0.4", lw=0.8, ls=":")
-    ax.text(1.5e-3, 1.6e-10, "required: 1e-10", fontsize=8, color="0.3")
-    plotting.legend(ax, loc="upper left")
+    ax.text(1.5e-3, 2.5e-10, "required: 1e-10", fontsize=8, color="0.3")
+    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
+    ax.text(1.5e-3, 2.5, "no correct digit", fontsize=8, color="0.3")
+    plotting.legend(ax, loc="upper left", fontsize=8)
     fig.isoplat_lines = lines
     return fig
+
+
+def textbook_breakdown(plat=None, f_lo=1e3, f_hi=1e4, per_decade=100, level=1.0,
+                       dps=REFERENCE_DPS):
+    """Where the paper's eqs (27)-(28) in float64 lose every digit.
+
+    Scans a log grid of ``per_decade`` points per decade on [f_lo, f_hi] and returns the
+    first frequency at which the textbook error (as in :func:`accuracy_curves`) reaches
+    ``level`` (1: no correct digit left), the frequency parameter :math:`|\\beta|` there, and
+    the error: keys ``"frequency"``, ``"beta"``, ``"error"``, ``"step"`` (the grid ratio, the
+    resolution of ``frequency``) and ``"digits_per_beta"``: the slope of a least-squares fit
+    of :math:`\\log_{10}` error against :math:`|\\beta|` where the error lies between 1e-10 and
+    1e10 (two cancellations of :math:`\\cosh`-sized terms would cost
+    :math:`2\\log_{10}e = 0.87` digits per unit of :math:`\\beta`). Raises if the error stays
+    below ``level``.
+    """
+    plat = paper_platform() if plat is None else plat
+    n = int(round(per_decade * np.log10(f_hi / f_lo))) + 1
+    f = np.geomspace(f_lo, f_hi, n)
+    ref = mp_platform_response(plat, f, XI * plat.beam.length, excitation="floor", dps=dps)
+    with np.errstate(all="ignore"):
+        err = _rel(textbook_transmissibility(plat, f), ref)
+    above = np.nonzero(~(err < level))[0]
+    if above.size == 0:
+        raise ValueError(f"the textbook error stays below {level} on [{f_lo}, {f_hi}] Hz")
+    i = int(above[0])
+    betas = np.abs(plat.beam.frequency_parameter(f))
+    fit = np.isfinite(err) & (err > 1e-10) & (err < 1e10)
+    slope = float(np.polyfit(betas[fit], np.log10(err[fit]), 1)[0])
+    return {"frequency": float(f[i]), "beta": float(betas[i]), "error": float(err[i]),
+            "step": float(f[1] / f[0]), "digits_per_beta": slope}
+
+
+def drive_point_loss(plat=None, f=None):
+    r"""Normalised power a force delivers at its own point, :math:`-\mathrm{Im}\,C/|C|`.
+
+    With :math:`e^{+i\omega t}` the mean power of a unit force is
+    :math:`-\tfrac12\omega\,\mathrm{Im}\,C(0, 0)` W per N^2: passive damping needs
+    :math:`-\mathrm{Im}\,C > 0` at every f > 0 (the sine of the phase lag of the drive-point
+    compliance). Returns ``(f, -Im C / |C|)``; default f: 300 log points, 0.01 Hz - 50 kHz.
+    """
+    plat = paper_platform() if plat is None else plat
+    f = np.geomspace(0.01, 5e4, 300) if f is None else np.asarray(f, dtype=float)
+    c = plat.compliance(f, [0.0], at=0.0)[:, 0]
+    return f, -c.imag / np.abs(c)
 
 
 def convergence_curves(plat=None, f=None, meshes=(8, 16, 32, 64, 128, 256)):
@@ -119,7 +227,8 @@ def root_table(plat=None, n=3, n_elements=256):
 
     Returns rows ``(mode, closed form, mpmath, FE)``: the closed-form and mpmath roots of the
     platform with ``tau = 0`` (isolators = real springs K_L, no damping anywhere), and the
-    FE eigenfrequencies of the same model.
+    FE eigenfrequencies of the same model. The mpmath root search carries
+    :data:`ROOT_DPS` (50) digits.
     """
     from ..validation.mpref import mp_natural_frequency
 
@@ -132,7 +241,8 @@ def root_table(plat=None, n=3, n_elements=256):
                                          undamped.isolator_parameters, strict=True)]
     mp_roots = [complex(mp_natural_frequency(g, mass=b.mass, length=b.length,
                                              bending_stiffness=b.bending_stiffness,
-                                             loss_factor=0.0, isolators=isolators)).real
+                                             loss_factor=0.0, isolators=isolators,
+                                             dps=ROOT_DPS)).real
                 for g in closed]
     fe = fe_natural_frequencies(n + 2, mass=b.mass, length=b.length,
                                 bending_stiffness=b.bending_stiffness, isolators=isolators,
