@@ -127,3 +127,17 @@ def test_library_imports_without_ipywidgets():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert "image/png" in out.stdout and "widget-view" not in out.stdout
+
+
+def test_live_curves_resolve_the_flexural_peaks():
+    # a plain 2000-point log grid shows the 200 Hz peak 7 % low; the live grid must not
+    from isoplat import studies
+
+    for f1 in (200.0, 330.0):
+        ex = explore.beam_explorer()
+        ex.set(f1=f1)
+        f, y = ex.plotted("flexible")
+        p = ip.Platform(ip.Beam(300.0, 2.4, f1=f1, loss_factor=0.01), ip.PneumaticIsolator())
+        exact = studies.resonance_peak(
+            lambda g, p=p: np.abs(p.transmissibility(g, [0.0])[:, 0]), 0.8 * f1, 1.2 * f1)[1]
+        assert np.max(y[(f > 0.8 * f1) & (f < 1.2 * f1)]) == pytest.approx(exact, rel=1e-3)

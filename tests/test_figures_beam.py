@@ -15,6 +15,8 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 import isoplat as ip  # noqa: E402
 from isoplat import plotting, studies  # noqa: E402
 from isoplat.figures import beam as fb  # noqa: E402
+from isoplat.figures import errata as E  # noqa: E402
+from isoplat.figures import parameters as P  # noqa: E402
 
 from helpers import L, M  # noqa: E402
 
@@ -477,3 +479,39 @@ def test_modal_model_matches_solver(plat):
                                plat.compliance(f, x, at=0.0), rtol=2e-3)
     with pytest.raises(ValueError):
         fb.modal_receptance(plat, [0.0], [0.0], [0.0])
+
+
+# -- quasi-static bending and the isolation resonance -----------------------------------------
+def test_quasi_static_bending_is_not_amplified_by_the_isolation_resonance(plat):
+    q = fb.quasi_static_amplification(plat)
+    # Floor: the bending follows the inertia force, m omega^2 u_cg, so it grows as
+    # f^2 |T_rigid(f)| from the isolation range to the plateau: no maximum, 1/13 at f0.
+    iso = ip.PneumaticIsolator(1.0, 16.0, 0.02)
+    T = np.abs(iso.transmissibility([q["f0"], q["f_hi"]]))
+    assert q["floor_maxima"].size == 0
+    assert q["floor_at_f0"] == pytest.approx((q["f0"] / q["f_hi"]) ** 2 * T[0] / T[1], rel=0.03)
+    # Force: one mild hump, at the damped rocking pair (|f_r| ~ 6.6 Hz), not at f0
+    rocking = plat.rigid().rigid_body_frequencies()[1]
+    pair = rocking[np.abs(rocking.real) > 1e-9 * np.abs(rocking)]
+    f_h, v_h = q["force_hump"]
+    assert q["force_maxima"].size == 1
+    assert f_h == pytest.approx(abs(pair[0]), rel=0.05)
+    assert 1.0 < v_h < 1.3
+    assert q["force_at_f0"] < 1.0
+
+
+def test_quasi_static_limit_against_the_inertia_force_theory(plat):
+    lim = fb.quasi_static_limit(plat)
+    for kind in ("floor", "force"):
+        assert E.quasi_static_ratios(plat, [lim[kind]])[kind][0] == pytest.approx(1e-2, rel=1e-9)
+        # the quasi-static theory of chapter 4 (the beam bent by the rigid body's inertia
+        # loads) over the rigid platform's edge motion gives the same frequency
+        rig = plat.rigid()
+        f = np.array([lim[kind]])
+        edge = (rig.floor_response(f) if kind == "floor"
+                else rig.force_response(f, 0.0)).displacement([0.0])[0, 0]
+        theory = P.quasi_static_relative_displacement(plat, f, kind)[0] / abs(edge)
+        assert theory == pytest.approx(1e-2, rel=0.02)
+    assert 5.0 < lim["floor"] < lim["force"] < 30.0
+    with pytest.raises(ValueError, match="level"):
+        fb.quasi_static_limit(plat, level=2.0)

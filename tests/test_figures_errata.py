@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 import isoplat as ip
-from isoplat import studies
 from isoplat.figures import beam as B
 from isoplat.figures import errata as E
 from isoplat.figures import parameters as P
@@ -71,36 +70,6 @@ def test_eq10_peaks_follow_the_bounce_frequency():
 
 
 # -- rigid band -------------------------------------------------------------------------------
-def test_rigid_band_limits_against_modal_model(plat):
-    lim = E.rigid_band_limits(plat)
-    rig = plat.rigid()
-    f_1 = plat.natural_frequencies(1)[0].real
-    modal = {
-        "compliance": (lambda f: B.modal_compliance(plat, f, [0.0])[:, 0],
-                       lambda f: rig.compliance(f, [0.0])[:, 0]),
-        "edge": (lambda f: B.modal_transmissibility(plat, f, [0.0])[:, 0],
-                 lambda f: rig.transmissibility(f, [0.0])[:, 0]),
-    }
-    for name, (flex, rigid) in modal.items():
-        assert lim[f"{name}_10"] == pytest.approx(
-            studies.rigid_band_limit(flex, rigid, f_1, 0.1), rel=1e-4)
-        for db in (3, 6):
-            assert lim[f"{name}_{db}dB"] == pytest.approx(
-                studies.rigid_band_limit(flex, rigid, f_1, decibels=db), rel=1e-4)
-        anti = studies.resonance_peak(lambda f, flex=flex: 1 / np.abs(flex(f)),
-                                      0.25 * f_1, 0.95 * f_1)[0]
-        assert lim[f"{name}_antiresonance"] == pytest.approx(anti, rel=1e-4)
-        # the curves part downwards, in this order, before the antiresonance and the peak
-        assert (lim[f"{name}_10"] < lim[f"{name}_3dB"] < lim[f"{name}_6dB"]
-                < lim[f"{name}_antiresonance"] < f_1)
-    # first-mode estimate f1/sqrt(5) of the edge antiresonance (mode 3 pulls it down a little)
-    assert lim["edge_antiresonance"] == pytest.approx(f_1 / math.sqrt(5), rel=0.02)
-    assert lim["edge_10"] < lim["compliance_10"]
-    # nothing in the drive-point compliance happens at the paper's "about 150 Hz" but the
-    # antiresonance, below it
-    assert lim["compliance_6dB"] < lim["compliance_antiresonance"] < 150.0
-
-
 # -- relative motion --------------------------------------------------------------------------
 def test_resonance_ratios_follow_mode_shapes(plat):
     r = E.resonance_ratios(plat)
@@ -128,8 +97,9 @@ def test_quasi_static_ratios_against_inertia_theory(plat):
 
 
 def test_cg_factors(plat):
+    # chapter 4's function, in the reading the errata row quotes (motion in the CG frame)
     f_1 = plat.natural_frequencies(1)[0].real
-    c = E.cg_factors(plat, [5.0, f_1])
+    c = {kind: P.cg_factors(plat, [5.0, f_1], kind)["flexural"] for kind in ("floor", "force")}
     const = P.free_beam_constants()
     assert c["floor"][0] == pytest.approx(25 / 16, rel=1e-3)
     assert const["floor_cg"] == pytest.approx(25 / 16, rel=1e-9)
@@ -139,22 +109,3 @@ def test_cg_factors(plat):
     assert c["floor"][1] == pytest.approx(diam1, rel=5e-3)
     for v in c.values():
         assert np.all(v <= 2.0 + 1e-12) and np.all(v >= 1.0)
-
-
-# -- quasi-static bending and the isolation resonance -----------------------------------------
-def test_quasi_static_bending_is_not_amplified_by_the_isolation_resonance(plat):
-    q = E.quasi_static_amplification(plat)
-    # Floor: the bending follows the inertia force, m omega^2 u_cg, so it grows as
-    # f^2 |T_rigid(f)| from the isolation range to the plateau: no maximum, 1/13 at f0.
-    iso = ip.PneumaticIsolator(1.0, 16.0, 0.02)
-    T = np.abs(iso.transmissibility([q["f0"], q["f_hi"]]))
-    assert q["floor_maxima"].size == 0
-    assert q["floor_at_f0"] == pytest.approx((q["f0"] / q["f_hi"]) ** 2 * T[0] / T[1], rel=0.03)
-    # Force: one mild hump, at the damped rocking pair (|f_r| ~ 6.6 Hz), not at f0
-    rocking = plat.rigid().rigid_body_frequencies()[1]
-    pair = rocking[np.abs(rocking.real) > 1e-9 * np.abs(rocking)]
-    f_h, v_h = q["force_hump"]
-    assert q["force_maxima"].size == 1
-    assert f_h == pytest.approx(abs(pair[0]), rel=0.05)
-    assert 1.0 < v_h < 1.3
-    assert q["force_at_f0"] < 1.0

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import plotting
+from . import plotting, studies
 
 #: Resolution of the live view (the book's static figures use plotting.DPI).
 LIVE_DPI = 100
@@ -310,6 +310,14 @@ class Explorer:
 # ------------------------------------------------------------------------------------------
 #: Frequency points of every live curve (the issue's latency goal is set at 2000).
 N_LIVE = 2000
+#: Of those, points in the cluster around each flexural resonance below 2 kHz (five or six
+#: clusters): a plain log grid of 2000 points misses the 200 Hz peak by 7 %.
+PER_PEAK = 31
+
+
+def _grid(p, n, f_max=2000.0):
+    """About ``n`` points on 0.1 Hz .. ``f_max``: log grid plus clusters at ``p``'s peaks."""
+    return studies.frequency_grid(p, 0.1, f_max, n=max(n - 6 * PER_PEAK, 50), per_peak=PER_PEAK)
 
 
 def _paper():
@@ -380,12 +388,12 @@ def beam_explorer(n=N_LIVE):
 
     base = _paper()
     L = base.beam.length
-    f = np.geomspace(0.1, 2000.0, n)
 
     def update(f1, eta, excitation, x, at):
         p = Platform(base.beam.scaled(stiffness=(f1 / 200.0) ** 2), base.isolator)
         p = Platform(type(base.beam)(base.beam.mass, L, bending_stiffness=p.beam.bending_stiffness,
                                      loss_factor=eta), base.isolator)
+        f = _grid(p, n)
         if excitation == "floor":
             flex = p.transmissibility(f, [x * L])[:, 0]
             rig = p.rigid().transmissibility(f, [x * L])[:, 0]
@@ -412,13 +420,12 @@ def mass_stiffness_explorer(n=N_LIVE, n_relative=N_LIVE):
     from .figures import parameters as fp
 
     base = _paper()
-    f = np.geomspace(0.1, 2000.0, n)
-    f_rel = np.geomspace(0.1, 2000.0, n_relative)
     k = base.static_stiffness
 
     def curves(p, tag):
         # live view: grid maxima for the relative displacement (~1e-3); the book's figures
         # and numbers are refined
+        f, f_rel = _grid(p, n), _grid(p, n_relative)
         return {
             f"a_{tag}": (f, np.abs(p.transmissibility(f, [0.0])[:, 0])),
             f"b_{tag}": (f_rel, p.floor_response(f_rel).relative_displacement(refine=False)),
@@ -430,6 +437,7 @@ def mass_stiffness_explorer(n=N_LIVE, n_relative=N_LIVE):
 
     fixed = curves(base, "base")
     fixed.update({key.replace("base", "modified"): v for key, v in fixed.items()})
+    f = fixed["a_base"][0]
     fixed["a_rigid"] = (f, np.abs(base.rigid().transmissibility(f, [0.0])[:, 0]))
     fig = fp.scenario_figure(fixed, "modified", plotting.COLORS[1])
 
@@ -451,7 +459,7 @@ def damper_explorer(n=N_LIVE):
 
     base = _paper()
     L, m = base.beam.length, base.beam.mass
-    f = np.geomspace(0.1, 2000.0, n)
+    f = _grid(base, n)  # resolves the undamped peaks; the damped ones are broad
     modes = {"both on mode 1": (1, 1), "mode 1 and mode 2": (1, 2)}
     roots = base.natural_frequencies(2).real
 

@@ -70,6 +70,8 @@ __all__ = [
     "quasi_static_plateaus",
     "first_mode_amplification",
     "local_maxima",
+    "quasi_static_amplification",
+    "quasi_static_limit",
     "relative_motion_crossing",
     "floor_bending_fraction_frequency",
     "mode_shape_ratios",
@@ -1052,3 +1054,71 @@ def mode_shape_ratios(n):
     xi = np.linspace(0.0, 1.0, 20001)
     phi = free_free_mode(n, xi)
     return float(phi.max() - phi.min()), float(abs(free_free_mode(n, 0.5)))
+
+
+def quasi_static_amplification(plat, f_lo=0.1, f_hi=None, n=600):
+    r"""Does the isolator resonance amplify the quasi-static bending? (paper, section B)
+
+    Scans the maximum relative displacement :math:`\Delta u` from ``f_lo`` to ``f_hi``
+    (default: 0.15 of the first flexural frequency, inside the rigid-body band, where the
+    quasi-static plateau is read) and compares the value in the isolation-resonance range with
+    the plateau.
+
+    Returns
+    -------
+    dict
+        ``"floor_maxima"``, ``"force_maxima"``: frequencies of the interior local maxima of
+        :math:`\Delta u/u_0` and :math:`k\,\Delta u/F` (force at x = 0, flexural part), Hz;
+        ``"floor_at_f0"``, ``"force_at_f0"``: the value at the bounce frequency ``f0`` over
+        the plateau value at ``f_hi``; ``"force_hump"``: (frequency, value over the plateau)
+        of the largest force maximum below ``f_hi`` (``(nan, nan)`` if none);
+        ``"f0"``, ``"f_hi"``.
+    """
+    f_1 = float(plat.natural_frequencies(1)[0].real)
+    f_hi = 0.15 * f_1 if f_hi is None else float(f_hi)
+    f0 = float(plat.nominal_rigid_body_frequencies()[0])
+    f = np.geomspace(f_lo, f_hi, int(n))
+    f = np.sort(np.append(f, f0))
+    out = {"f0": f0, "f_hi": f_hi}
+    i0 = int(np.searchsorted(f, f0))
+    for kind in ("floor", "force"):
+        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
+        du = r.relative_displacement()
+        out[f"{kind}_maxima"] = local_maxima(f, du)[0]
+        out[f"{kind}_at_f0"] = float(du[i0] / du[-1])
+        if kind == "force":
+            if out["force_maxima"].size:
+                j = int(np.argmax(np.where(np.isin(f, out["force_maxima"]), du, -np.inf)))
+                out["force_hump"] = (float(f[j]), float(du[j] / du[-1]))
+            else:
+                out["force_hump"] = (math.nan, math.nan)
+    return out
+
+
+def quasi_static_limit(plat, level=1e-2, f_lo=1.0, f_hi=None):
+    r"""Frequency below which :math:`\Delta u/|u(0)|` stays under ``level``, Hz.
+
+    The paper calls the quasi-static bending "orders of magnitude smaller than absolute
+    displacements" in the rigid-body range. The ratio grows as :math:`f^2` (floor motion;
+    the force case likewise once the rigid motion rolls off), so "two orders" (``level`` =
+    1e-2) holds only below a frequency, returned for ``{"floor", "force"}`` (force at x = 0).
+    Found by Brent's method on :math:`\log(\Delta u/|u(0)|)` between ``f_lo`` and ``f_hi``
+    (default: half the first flexural frequency).
+    """
+    level = float(level)
+    if not 0.0 < level < 1.0:
+        raise ValueError(f"level must be between 0 and 1, got {level!r}")
+    f_1 = float(plat.natural_frequencies(1)[0].real)
+    f_hi = 0.5 * f_1 if f_hi is None else float(f_hi)
+    out = {}
+    for kind in ("floor", "force"):
+        def g(f, kind=kind):
+            return math.log(_edge_ratio(plat, f, kind) / level)
+
+        out[kind] = float(brentq(g, f_lo, f_hi, xtol=1e-9, rtol=1e-12))
+    return out
+
+
+def _edge_ratio(plat, f, kind):
+    r = plat.floor_response([f]) if kind == "floor" else plat.force_response([f], 0.0)
+    return float(r.relative_displacement()[0] / abs(r.displacement([0.0])[0, 0]))

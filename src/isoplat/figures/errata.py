@@ -10,22 +10,13 @@ function                               what
 :func:`markdown_table`                 a MyST/GFM table from a header and rows of cells
 :func:`eq10_consequences`              eq. (10) as printed against the derived eq. (10): static
                                        values, compliance peaks, high-frequency limit
-:func:`rigid_band_limits`              where the flexible beam leaves the rigid platform: end
-                                       compliance and edge transmissibility (10 %, 3 dB,
-                                       6 dB) and their antiresonances
 :func:`resonance_ratios`               peak relative displacement over peak absolute response
                                        at the first two flexural modes
 :func:`quasi_static_ratios`            relative displacement over the absolute edge motion
-:func:`cg_factors`                     relative displacement over the largest motion relative
-                                       to the centre of mass
-:func:`quasi_static_amplification`     whether the isolation resonance amplifies the
-                                       quasi-static bending
 =====================================  ========================================================
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
@@ -37,11 +28,8 @@ __all__ = [
     "markdown_table",
     "eq10_kwargs",
     "eq10_consequences",
-    "rigid_band_limits",
     "resonance_ratios",
     "quasi_static_ratios",
-    "cg_factors",
-    "quasi_static_amplification",
 ]
 
 
@@ -152,42 +140,6 @@ def _first_two(plat):
     return float(f_1), float(f_2)
 
 
-def rigid_band_limits(plat):
-    r"""Where the flexible platform leaves the rigid one (same isolators), Hz.
-
-    One set of criteria for both responses (:func:`isoplat.studies.rigid_band_limit`, searched
-    up to the first flexural frequency): a 10 % complex deviation, and a 3 dB and a 6 dB level
-    difference, :math:`|20\log_{10}|	ext{flexible}/	ext{rigid}||`. Below the first mode both
-    ratios are real and fall below 1, so the curves part downwards, towards an antiresonance
-    that comes *before* the first peak.
-
-    Returns
-    -------
-    dict
-        ``"compliance_10"``, ``"compliance_3dB"``, ``"compliance_6dB"`` for the end compliance
-        :math:`u(0)/F`; ``"edge_10"``, ``"edge_3dB"``, ``"edge_6dB"`` for the edge
-        transmissibility :math:`u(0)/u_0`; ``"compliance_antiresonance"`` and
-        ``"edge_antiresonance"``: the minima of :math:`|u(0)/F|` and :math:`|u(0)/u_0|`
-        between 0.25 and 0.95 of the first flexural frequency.
-    """
-    rig = plat.rigid()
-    f_1, _ = _first_two(plat)
-    responses = {
-        "compliance": (lambda f: plat.compliance(f, [0.0])[:, 0],
-                       lambda f: rig.compliance(f, [0.0])[:, 0]),
-        "edge": (lambda f: plat.transmissibility(f, [0.0])[:, 0],
-                 lambda f: rig.transmissibility(f, [0.0])[:, 0]),
-    }
-    out = {}
-    for name, (flex, rigid) in responses.items():
-        out[f"{name}_10"] = studies.rigid_band_limit(flex, rigid, f_1, 0.1)
-        for db in (3, 6):
-            out[f"{name}_{db}dB"] = studies.rigid_band_limit(flex, rigid, f_1, decibels=db)
-        out[f"{name}_antiresonance"] = studies.resonance_peak(
-            lambda f, flex=flex: 1.0 / np.abs(flex(f)), 0.25 * f_1, 0.95 * f_1)[0]
-    return out
-
-
 def resonance_ratios(plat, half_widths=(4.0, 8.0), n_grid=40):
     r"""Peak maximum relative displacement over peak absolute response at flexural modes 1, 2.
 
@@ -242,59 +194,4 @@ def quasi_static_ratios(plat, f):
     for kind in ("floor", "force"):
         r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
         out[kind] = r.relative_displacement() / np.abs(r.displacement([0.0])[:, 0])
-    return out
-
-
-def cg_factors(plat, f, n=2001):
-    r"""Maximum relative displacement over the largest motion relative to the centre of mass.
-
-    The motion relative to the CG is the flexural displacement ``flexural_displacement(x)``
-    (the mass-weighted rigid-body part removed), its largest magnitude taken on ``n`` points.
-    By definition the ratio is at most 2. Returns ``{"floor": (f.size,), "force": (f.size,)}``.
-    """
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    x = np.linspace(0.0, plat.beam.length, int(n))
-    out = {}
-    for kind in ("floor", "force"):
-        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
-        out[kind] = r.relative_displacement() / np.max(np.abs(r.flexural_displacement(x)), axis=1)
-    return out
-
-
-
-def quasi_static_amplification(plat, f_lo=0.1, f_hi=None, n=600):
-    r"""Does the isolator resonance amplify the quasi-static bending? (paper, section B)
-
-    Scans the maximum relative displacement :math:`\Delta u` from ``f_lo`` to ``f_hi``
-    (default: 0.15 of the first flexural frequency, inside the rigid-body band) and compares
-    the value in the isolation-resonance range with the quasi-static plateau at ``f_hi``.
-
-    Returns
-    -------
-    dict
-        ``"floor_maxima"``, ``"force_maxima"``: frequencies of the interior local maxima of
-        :math:`\Delta u/u_0` and :math:`k\,\Delta u/F` (force at x = 0, flexural part), Hz;
-        ``"floor_at_f0"``, ``"force_at_f0"``: the value at the bounce frequency ``f0`` over
-        the plateau value at ``f_hi``; ``"force_hump"``: (frequency, value over the plateau)
-        of the largest force maximum below ``f_hi`` (``(nan, nan)`` if none);
-        ``"f0"``, ``"f_hi"``.
-    """
-    f_1 = float(plat.natural_frequencies(1)[0].real)
-    f_hi = 0.15 * f_1 if f_hi is None else float(f_hi)
-    f0 = float(plat.nominal_rigid_body_frequencies()[0])
-    f = np.geomspace(f_lo, f_hi, int(n))
-    f = np.sort(np.append(f, f0))
-    out = {"f0": f0, "f_hi": f_hi}
-    i0 = int(np.searchsorted(f, f0))
-    for kind in ("floor", "force"):
-        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
-        du = r.relative_displacement()
-        out[f"{kind}_maxima"] = local_maxima(f, du)
-        out[f"{kind}_at_f0"] = float(du[i0] / du[-1])
-        if kind == "force":
-            if out["force_maxima"].size:
-                j = int(np.argmax(np.where(np.isin(f, out["force_maxima"]), du, -np.inf)))
-                out["force_hump"] = (float(f[j]), float(du[j] / du[-1]))
-            else:
-                out["force_hump"] = (math.nan, math.nan)
     return out

@@ -449,6 +449,6 @@ def moment_of_inertia_quadrature(beam):
 
 def local_maxima(f, y):
     """Frequencies of the interior local maxima of a sampled curve ``y(f)``."""
-    y = np.asarray(y)
-    inner = (y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])
-    return np.asarray(f)[1:-1][inner]
+    from .beam import local_maxima as maxima  # one implementation (beam also returns values)
+
+    return maxima(f, y)[0]
