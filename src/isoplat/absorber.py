@@ -152,8 +152,10 @@ def fixed_point_loss_factors(mass_ratio):
     For the tuning :math:`r = 1/(1+\mu)` of eq. (32), undamped structure: the curve has a
     horizontal tangent at the lower / upper fixed point of :func:`fixed_points` for
 
-    .. math:: \eta_{1,2}^2 = rac{(1+\mu)(3+\mu)\mu}{2+\mu} - \mu^2
-              \mp 2\mu\sqrt{rac{\mu}{2+\mu}},
+    .. math::
+
+        \eta_{1,2}^2 = \frac{(1+\mu)(3+\mu)\mu}{2+\mu} - \mu^2
+        \mp 2\mu\sqrt{\frac{\mu}{2+\mu}},
 
     whose mean square is eq. (32)'s :math:`\eta_a^2 = (3+2\mu)\mu/(2+\mu)`.
 

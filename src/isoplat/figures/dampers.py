@@ -676,14 +676,14 @@ def isolation_modes(p):
       modulus (Hz) and ``"rocking_zeta"`` its damping ratio :math:`\mathrm{Im}f/|f|`;
     * ``"spring_bounce"``, ``"spring_rocking"`` -- the roots (Hz, real part) of the same
       flexible platform, dampers included, with every isolator replaced by its static spring
-      :math:`K_L` (a :class:`PneumaticIsolator` with :math:`	au 	o 0`): the "bouncing"
+      :math:`K_L` (a :class:`PneumaticIsolator` with :math:`\tau = 0`): the "bouncing"
       frequencies the load-following isolators are meant to hold.
     """
     if not isinstance(p.isolator, PneumaticIsolator):
         raise ValueError("isolation_modes needs a PneumaticIsolator model")
     bounce, rocking = p.rigid_body_frequencies()
     osc = rocking[rocking.real > 1e-6 * np.abs(rocking)]
-    springs = PneumaticIsolator(f0=p.isolator.f0, R=1.0 + 1e-6, tau=1e-6)
+    springs = PneumaticIsolator(f0=p.isolator.f0, R=p.isolator.R, tau=0.0)  # K = K_L
     sb, sr = Platform(p.beam, springs, p.dampers, p.isolator_positions).rigid_body_frequencies()
     pair = complex(osc[0])
     return {
