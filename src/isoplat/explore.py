@@ -43,8 +43,7 @@ __all__ = [
 #: What a reader of the static HTML book sees in place of an explorer.
 STATIC_NOTE = (
     "Live explorer (needs a running kernel: bash tools/lab.sh for the notebooks, "
-    "bash tools/explorer.sh for the app); it starts from the paper's base case, the figure "
-    "above."
+    "bash tools/explorer.sh for the app); it starts from the paper's base case."
 )
 
 @dataclass(frozen=True)

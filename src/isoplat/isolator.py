@@ -85,8 +85,10 @@ class TwoChamberModel:
 
     Parameters
     ----------
-    K1, K2 : float
-        Upper (compliance) and lower (damping, surge) chamber stiffness, N/m.
+    K1 : float
+        Stiffness of the upper (compliance) chamber, N/m.
+    K2 : float
+        Stiffness of the lower (damping, surge) chamber, N/m.
     C12 : float
         Orifice damping coefficient, N s/m.
     Kd : float

@@ -36,10 +36,10 @@ class Check:
         The model's value.
     expected : float
         Independent expectation ``computed`` must equal within ``rtol``/``atol``.
-    reproduces : bool or {"partly", "not comparable"}
-        Verdict: does the model reproduce the paper's statement? ``"partly"`` when it holds
-        in one reading or range and not in another; ``"not comparable"`` when the paper's
-        value cannot be computed (a measurement).
+    reproduces : bool or str
+        Verdict: does the model reproduce the paper's statement? The string ``"partly"``
+        when it holds in one reading or range and not in another; ``"not comparable"`` when
+        the paper's value cannot be computed (a measurement).
     reason : str
         Why (required for every verdict but ``True``); where the expectation comes from.
     rtol, atol : float
