@@ -452,7 +452,7 @@ def scenario_metrics(base=None, f_quasi_static=F_QUASI_STATIC, f_max=F_MAX):
 
 
 _METRIC_NAMES = {
-    "first_flexural": ("first flexural frequency", "Hz"),
+    "first_flexural": ("first flexural frequency, on the isolators", "Hz"),
     "resonances_below": ("flexural resonances below {f_max:g} Hz", ""),
     "rigid_band": ("rigid band (compliance within 10 %)", "Hz"),
     "quasi_static_floor": ("quasi-static \u0394u/u0", ""),
@@ -696,7 +696,7 @@ def bullet_checks(rows, threshold=THRESHOLD):
 DESIGN_CASES = ((1.0, 1.0), (2.0, 1.0), (1.0, 2.0), (2.0, 2.0), (1.0, 4.0), (2.0, 4.0))
 
 _DESIGN_COLUMNS = (
-    ("first_flexural", "f1 (Hz)", ".1f"),
+    ("first_flexural", "f1 on the isolators (Hz)", ".1f"),
     ("peak_transmissibility", "peak \\|u(0)/u0\\|", ".4f"),
     ("peak_relative_floor", "peak \u0394u/u0", ".4f"),
     ("peak_compliance", "peak k\\|u(0)/F\\|", ".5f"),
