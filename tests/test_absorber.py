@@ -125,3 +125,16 @@ def test_fixed_point_loss_factors_give_eq32(mu):
     assert abs(slope(g[0], e2)) > 1e-2 * scale and abs(slope(g[1], e1)) > 1e-2 * scale
     with pytest.raises(ValueError, match="mass_ratio"):
         ip.absorber.fixed_point_loss_factors(-0.1)
+
+
+@pytest.mark.parametrize("kw, name", [
+    ({"mass_ratio": -0.1}, "mass_ratio"), ({"frequency_ratio": 0.0}, "frequency_ratio"),
+    ({"loss_factor": float("nan")}, "loss_factor"), ({"g": [1.0, float("nan")]}, "g"),
+])
+def test_single_dof_model_rejects_bad_input(kw, name):
+    from isoplat.absorber import single_dof_compliance
+
+    args = {"g": [0.5, 1.0], "mass_ratio": 0.1, "frequency_ratio": 0.9, "loss_factor": 0.39}
+    args.update(kw)
+    with pytest.raises(ValueError, match=name):
+        single_dof_compliance(**args)

@@ -120,7 +120,15 @@ def single_dof_compliance(g, mass_ratio, frequency_ratio, loss_factor, primary_l
     -------
     complex array, same shape as ``g``: :math:`X/(F/K)`.
     """
-    g2 = np.asarray(g, dtype=float) ** 2
+    mass_ratio = _checks.positive("mass_ratio", mass_ratio)
+    frequency_ratio = _checks.positive("frequency_ratio", frequency_ratio)
+    loss_factor = _checks.nonnegative("loss_factor", loss_factor)
+    primary_loss_factor = _checks.nonnegative("primary_loss_factor", primary_loss_factor)
+    g = np.asarray(g, dtype=float)
+    if not np.all(np.isfinite(g) & (g >= 0)):
+        raise ValueError("g (frequency over the structure's natural frequency) must be finite "
+                         "and >= 0")
+    g2 = g**2
     ka = -mass_ratio * g2 / (1.0 - g2 / (frequency_ratio**2 * (1.0 + 1j * loss_factor)))
     return 1.0 / (1.0 + 1j * primary_loss_factor - g2 + ka)
 
@@ -141,7 +149,8 @@ def fixed_points(mass_ratio, frequency_ratio):
     height : (2,) array
         :math:`|KX/F|` there.
     """
-    mu, r2 = float(mass_ratio), float(frequency_ratio) ** 2
+    mu = _checks.positive("mass_ratio", mass_ratio)
+    r2 = _checks.positive("frequency_ratio", frequency_ratio) ** 2
     s = np.sort(np.roots([2.0 + mu, -2.0 * (1.0 + r2 * (1.0 + mu)), 2.0 * r2]).real)
     return np.sqrt(s), 1.0 / np.abs(1.0 - (1.0 + mu) * s)
 
