@@ -131,33 +131,39 @@ def test_every_book_page_loads_offline_and_typeset(browser, book_server):
     assert not problems, "\n".join(problems)
 
 
+def _serve(cmd, env, ready_url, name, value):
+    """Start a server process, wait until ``ready_url`` answers, yield ``value``, stop it."""
+    proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT)
+    deadline = time.time() + 90
+    while time.time() < deadline and proc.poll() is None:
+        try:
+            urllib.request.urlopen(ready_url, timeout=2)
+            break
+        except OSError:
+            time.sleep(0.5)
+    else:
+        proc.kill()
+        pytest.fail(f"{name} did not start:\n" + proc.stdout.read().decode(errors="replace"))
+    yield value
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
 @pytest.fixture(scope="module")
 def voila_app():
     port = _free_port()
     env = dict(os.environ, MPLBACKEND="Agg",
                JUPYTER_PATH=str(ROOT / "share" / "jupyter"))
     voila = Path(sys.executable).with_name("voila")
-    proc = subprocess.Popen(
+    url = f"http://127.0.0.1:{port}/"
+    yield from _serve(
         [str(voila), str(ROOT / "book" / "explorer.ipynb"), "--template=isoplat",
          "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1"],
-        cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    url = f"http://127.0.0.1:{port}/"
-    deadline = time.time() + 90
-    while time.time() < deadline:
-        try:
-            urllib.request.urlopen(url, timeout=2)
-            break
-        except OSError:
-            time.sleep(0.5)
-    else:
-        proc.kill()
-        pytest.fail("Voila did not start:\n" + proc.stdout.read().decode(errors="replace"))
-    yield url
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+        env, url, "Voila", url)
 
 
 def test_voila_app_slider_changes_the_plot(browser, voila_app):
@@ -195,29 +201,13 @@ def jupyterlab():
              for line in lab_sh.splitlines() if line.strip().startswith("--LabApp.")]
     assert len(flags) == 4, flags  # the flags that keep JupyterLab off the web
     jupyter = Path(sys.executable).with_name("jupyter")
-    proc = subprocess.Popen(
+    base = f"http://127.0.0.1:{port}"
+    yield from _serve(
         [str(jupyter), "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
          f"--ServerApp.root_dir={ROOT}", f"--IdentityProvider.token={token}",
          "--LabApp.expose_app_in_browser=True", *flags,
          *(["--allow-root"] if os.geteuid() == 0 else [])],
-        cwd=ROOT, env=dict(os.environ), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    base = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 90
-    while time.time() < deadline and proc.poll() is None:
-        try:
-            urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=2)
-            break
-        except OSError:
-            time.sleep(0.5)
-    else:
-        proc.kill()
-        pytest.fail("JupyterLab did not start:\n" + proc.stdout.read().decode(errors="replace"))
-    yield base, token
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+        dict(os.environ), f"{base}/api/status?token={token}", "JupyterLab", (base, token))
 
 
 def test_chapter_notebook_runs_live_in_jupyterlab(browser, jupyterlab):

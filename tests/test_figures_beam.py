@@ -15,7 +15,6 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 import isoplat as ip  # noqa: E402
 from isoplat import plotting, studies  # noqa: E402
 from isoplat.figures import beam as fb  # noqa: E402
-from isoplat.figures import errata as E  # noqa: E402
 from isoplat.figures import parameters as P  # noqa: E402
 
 from helpers import L, M  # noqa: E402
@@ -503,7 +502,7 @@ def test_quasi_static_bending_is_not_amplified_by_the_isolation_resonance(plat):
 def test_quasi_static_limit_against_the_inertia_force_theory(plat):
     lim = fb.quasi_static_limit(plat)
     for kind in ("floor", "force"):
-        assert E.quasi_static_ratios(plat, [lim[kind]])[kind][0] == pytest.approx(1e-2, rel=1e-9)
+        assert fb.quasi_static_ratios(plat, [lim[kind]])[kind][0] == pytest.approx(1e-2, rel=1e-9)
         # the quasi-static theory of chapter 4 (the beam bent by the rigid body's inertia
         # loads) over the rigid platform's edge motion gives the same frequency
         rig = plat.rigid()

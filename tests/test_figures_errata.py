@@ -84,14 +84,14 @@ def test_resonance_ratios_follow_mode_shapes(plat):
 
 def test_quasi_static_ratios_against_inertia_theory(plat):
     f = np.array([2.0, 5.0])
-    q = E.quasi_static_ratios(plat, f)
+    q = B.quasi_static_ratios(plat, f)
     for kind in ("floor", "force"):
         r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
         u0 = np.abs(r.displacement([0.0])[:, 0])
         expected = B.quasi_static_relative_displacement(plat, f, kind) / u0
         np.testing.assert_allclose(q[kind], expected, rtol=2e-3)
     # the bending stays while the absolute motion rolls off: the ratio grows ~ f^2
-    q2 = E.quasi_static_ratios(plat, [2.0, 20.0])
+    q2 = B.quasi_static_ratios(plat, [2.0, 20.0])
     for kind in ("floor", "force"):
         assert q2[kind][1] / q2[kind][0] > 40.0
 

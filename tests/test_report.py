@@ -46,7 +46,7 @@ def test_glue_emits_what_myst_nb_reads(monkeypatch):
                         lambda data, raw, metadata: shown.append((data, metadata)))
     from isoplat.report import GLUE_PREFIX, glue
 
-    assert glue("ch1_onset", 1.9036, ".2f") == "1.90"
+    assert glue("ch1_onset", 1.9036, ".2f") is None  # nothing printed at the end of a cell
     data, meta = shown[0]
     assert data == {GLUE_PREFIX + "text/markdown": "1.90"}
     assert meta == {"scrapbook": {"name": "ch1_onset", "mime_prefix": GLUE_PREFIX}}
@@ -60,3 +60,18 @@ def test_glue_emits_what_myst_nb_reads(monkeypatch):
     assert shown[1][0][md] == data[md] and shown[1][1]["scrapbook"] == meta["scrapbook"]
     with pytest.raises(ValueError, match="key"):
         glue("bad key", 1.0)
+
+
+def test_scientific_text_does_not_break(monkeypatch):
+    import IPython.display
+
+    from isoplat.report import GLUE_PREFIX, glue, scientific
+
+    assert scientific(6.257e-3, 3) == "6.257\u00a0\u00d7\u00a010\u207b\u00b3"
+    assert scientific(2.5e12, 1) == "2.5\u00a0\u00d7\u00a010\u00b9\u00b2"
+    shown = []
+    monkeypatch.setattr(IPython.display, "display",
+                        lambda data, raw, metadata: shown.append(data))
+    glue("kr0", 6.257e-3, ".3e")
+    glue("text", "as is", ".3e")
+    assert [d[GLUE_PREFIX + "text/markdown"] for d in shown] == [scientific(6.257e-3, 3), "as is"]

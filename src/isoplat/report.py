@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["Check", "checks_table", "glue"]
+__all__ = ["Check", "checks_table", "glue", "scientific"]
 
 _VERDICTS = {
     True: "reproduces",
@@ -121,26 +121,39 @@ def checks_table(checks):
 GLUE_PREFIX = "application/papermill.record/"
 
 
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def scientific(x, digits=2):
+    """``x`` as ``"6.26 × 10⁻³"`` (``digits`` after the point), for text and tables.
+
+    The spaces around the × do not break, so a number never wraps across lines.
+    """
+    mantissa, exponent = format(float(x), f".{int(digits)}e").split("e")
+    return f"{mantissa}\u00a0\u00d7\u00a010{str(int(exponent)).translate(_SUPERSCRIPT)}"
+
+
 def glue(key, value, fmt=None):
     """Make a computed number available to the book's text as ``{glue:md}`key```.
 
-    Emits exactly what ``myst_nb.glue(key, Markdown(text), display=False)`` emits (a hidden
+    Emits what ``myst_nb.glue(key, Markdown(text), display=False)`` emits (a hidden
     ``text/markdown`` output tagged with the key), without importing myst-nb, nbformat and
     jsonschema into the kernel (about a second per notebook). ``value`` is formatted with
-    ``fmt`` (e.g. ``".3g"``), or used as it is if it is a string.
-
-    Returns
-    -------
-    str
-        The text glued.
+    ``fmt`` (e.g. ``".3g"``; an exponent format such as ``".2e"`` is written as
+    :func:`scientific`), or used as it is if it is a string. Returns nothing, so a call can
+    end a notebook cell without printing.
     """
-    text = value if isinstance(value, str) else format(value, fmt or "")
     if not isinstance(key, str) or not key.replace("_", "").replace("-", "").isalnum():
         raise ValueError(f"key must be letters, digits, '_' or '-', got {key!r}")
+    if isinstance(value, str):
+        text = value
+    elif fmt and fmt.endswith("e"):
+        text = scientific(value, int(fmt[1:-1] or 6))
+    else:
+        text = format(value, fmt or "")
     try:
         from IPython.display import display
     except ImportError:  # plain Python: nothing to glue into
-        return text
+        return
     display({GLUE_PREFIX + "text/markdown": text}, raw=True,
             metadata={"scrapbook": {"name": key, "mime_prefix": GLUE_PREFIX}})
-    return text

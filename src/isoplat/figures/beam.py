@@ -72,6 +72,7 @@ __all__ = [
     "local_maxima",
     "quasi_static_amplification",
     "quasi_static_limit",
+    "quasi_static_ratios",
     "relative_motion_crossing",
     "floor_bending_fraction_frequency",
     "mode_shape_ratios",
@@ -1102,8 +1103,8 @@ def quasi_static_limit(plat, level=1e-2, f_lo=1.0, f_hi=None):
     displacements" in the rigid-body range. The ratio grows as :math:`f^2` (floor motion;
     the force case likewise once the rigid motion rolls off), so "two orders" (``level`` =
     1e-2) holds only below a frequency, returned for ``{"floor", "force"}`` (force at x = 0).
-    Found by Brent's method on :math:`\log(\Delta u/|u(0)|)` between ``f_lo`` and ``f_hi``
-    (default: half the first flexural frequency).
+    Found by Brent's method on :math:`\log` of :func:`quasi_static_ratios` between ``f_lo``
+    and ``f_hi`` (default: half the first flexural frequency).
     """
     level = float(level)
     if not 0.0 < level < 1.0:
@@ -1113,12 +1114,21 @@ def quasi_static_limit(plat, level=1e-2, f_lo=1.0, f_hi=None):
     out = {}
     for kind in ("floor", "force"):
         def g(f, kind=kind):
-            return math.log(_edge_ratio(plat, f, kind) / level)
+            return math.log(quasi_static_ratios(plat, [f])[kind][0] / level)
 
         out[kind] = float(brentq(g, f_lo, f_hi, xtol=1e-9, rtol=1e-12))
     return out
 
 
-def _edge_ratio(plat, f, kind):
-    r = plat.floor_response([f]) if kind == "floor" else plat.force_response([f], 0.0)
-    return float(r.relative_displacement()[0] / abs(r.displacement([0.0])[0, 0]))
+def quasi_static_ratios(plat, f):
+    r"""Maximum relative displacement over the absolute motion of the edge, :math:`\Delta u/|u(0)|`.
+
+    ``{"floor": (f.size,), "force": (f.size,)}``: floor excitation, and the force at x = 0
+    (flexural :math:`\Delta u`, rigid-body part removed).
+    """
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    out = {}
+    for kind in ("floor", "force"):
+        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
+        out[kind] = r.relative_displacement() / np.abs(r.displacement([0.0])[:, 0])
+    return out

@@ -12,7 +12,6 @@ function                               what
                                        values, compliance peaks, high-frequency limit
 :func:`resonance_ratios`               peak relative displacement over peak absolute response
                                        at the first two flexural modes
-:func:`quasi_static_ratios`            relative displacement over the absolute edge motion
 =====================================  ========================================================
 """
 
@@ -29,7 +28,6 @@ __all__ = [
     "eq10_kwargs",
     "eq10_consequences",
     "resonance_ratios",
-    "quasi_static_ratios",
 ]
 
 
@@ -181,17 +179,3 @@ def resonance_ratios(plat, half_widths=(4.0, 8.0), n_grid=40):
         "force_mode1": peak(du_force, b1) / peak(c_end, b1),
         "force_mode2": peak(du_force, b2) / peak(c_end, b2),
     }
-
-
-def quasi_static_ratios(plat, f):
-    r"""Maximum relative displacement over the absolute motion of the edge, :math:`\Delta u/|u(0)|`.
-
-    ``{"floor": (f.size,), "force": (f.size,)}``: floor excitation, and the force at x = 0
-    (flexural :math:`\Delta u`, rigid-body part removed).
-    """
-    f = np.atleast_1d(np.asarray(f, dtype=float))
-    out = {}
-    for kind in ("floor", "force"):
-        r = plat.floor_response(f) if kind == "floor" else plat.force_response(f, 0.0)
-        out[kind] = r.relative_displacement() / np.abs(r.displacement([0.0])[:, 0])
-    return out
